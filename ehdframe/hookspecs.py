@@ -1,0 +1,45 @@
+"""Hook specifications of ehdframe (pluggy project name ``"ehdframe"``).
+
+Every hook is a *registration* hook: it returns a list of classes implementing one of the
+abstract interfaces in :mod:`ehdframe.interfaces`.  Built-in models register through exactly
+these hooks.  A plugin package exposes a module with ``@ehdframe.hookimpl`` functions through
+the ``ehdframe`` entry-point group.
+"""
+
+from __future__ import annotations
+
+import pluggy
+
+hookspec = pluggy.HookspecMarker("ehdframe")
+
+
+@hookspec
+def ehdframe_register_electrostatics() -> list[type]:
+    """Return :class:`~ehdframe.interfaces.ElectrostaticsModel` subclasses.
+
+    Each class is selected in a config by ``field.model: <name>``.
+    """
+
+
+@hookspec
+def ehdframe_register_membrane_laws() -> list[type]:
+    """Return :class:`~ehdframe.interfaces.MembraneLaw` subclasses.
+
+    Each class is selected by ``membrane.law: <name>``; ``membrane.params`` is validated by its
+    ``Params`` model.
+    """
+
+
+@hookspec
+def ehdframe_register_bending_models() -> list[type]:
+    """Return :class:`~ehdframe.interfaces.BendingModel` subclasses (``bending.model``)."""
+
+
+@hookspec
+def ehdframe_register_flow_solvers() -> list[type]:
+    """Return :class:`~ehdframe.interfaces.FlowSolver` subclasses (``flow.solver``)."""
+
+
+@hookspec
+def ehdframe_register_scenes() -> list[type]:
+    """Return :class:`~ehdframe.interfaces.Scene` subclasses (``scene``)."""

@@ -1,0 +1,120 @@
+"""Abstract base classes of the pluggable parts.
+
+Every pluggable part is a small class with a unique ``name``, a pydantic ``Params`` model
+(``extra="forbid"``, every field described) and one or two methods that implement an equation.
+Arrays are nodal values on the meridian, ``N + 1`` nodes from the north pole (alpha = 0, +y) to
+the south pole (alpha = pi), poles included.  Tractions are given by their normal and
+tangential components ``(f_n, f_t)`` with ``n`` the outward normal and ``t`` the unit tangent in
+the direction of increasing alpha (north to south).  Tractions are forces per area exerted *on
+the fluids* by the interface or the field, scaled by the scene's stress scale.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, ClassVar
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ehdframe.numerics.geometry import Geometry
+    from ehdframe.numerics.operators import BoundaryOperators
+
+
+class Params(BaseModel):
+    """Base of every plugin's parameter model: unknown keys are rejected."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Plugin(ABC):
+    """Common part of every pluggable class: a name, a description and a Params model."""
+
+    name: ClassVar[str]
+    description: ClassVar[str] = ""
+    Params: ClassVar[type[Params]] = Params
+
+    def __init__(self, params: Params | None = None):
+        self.params = params if params is not None else self.Params()
+
+
+@dataclass
+class ElectricResult:
+    """Surface electric state produced by an :class:`ElectrostaticsModel` (nodal arrays)."""
+
+    phi_m: np.ndarray
+    e_n_in: np.ndarray
+    e_n_out: np.ndarray
+    e_t_in: np.ndarray
+    e_t_out: np.ndarray
+    tau_n: np.ndarray
+    tau_t: np.ndarray
+    dstate_dt: np.ndarray  # shape (k, N + 1), k = len(model.state_names)
+    extra: dict = field(default_factory=dict)
+
+
+class ElectrostaticsModel(Plugin):
+    """Electric field around the interface and the Maxwell traction it exerts.
+
+    The model owns an electric state of ``k`` nodal fields (``state_names``), e.g. the
+    transmembrane potential and the interfacial free charge, integrated in time with the shape.
+    """
+
+    #: names of the nodal state fields this model integrates in time
+    state_names: ClassVar[tuple[str, ...]] = ()
+    #: False for models that need no field solve at all (``none``)
+    needs_field_solve: ClassVar[bool] = True
+
+    @abstractmethod
+    def initial_state(self, geometry: Geometry) -> np.ndarray:
+        """Electric state at t = 0, shape (k, N + 1)."""
+
+    @abstractmethod
+    def evaluate(self, geometry: Geometry, operators: BoundaryOperators,
+                 state: np.ndarray) -> ElectricResult:
+        """Fields, Maxwell traction and d(state)/dt at fixed shape."""
+
+
+class MembraneLaw(Plugin):
+    """Hyperelastic in-plane law of a capsule membrane, stresses scaled by E_s (surface Young
+    modulus at small strain).  ``ls``, ``lp`` are the meridional and azimuthal principal
+    stretches."""
+
+    @abstractmethod
+    def energy(self, ls: np.ndarray, lp: np.ndarray) -> np.ndarray:
+        """Strain energy per unit reference area, W(ls, lp), scaled by E_s."""
+
+    @abstractmethod
+    def tensions(self, ls: np.ndarray, lp: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Principal Cauchy tensions (force per deformed length) T_s = (1/lp) dW/dls and
+        T_phi = (1/ls) dW/dlp, scaled by E_s."""
+
+
+class BendingModel(Plugin):
+    """Bending resistance of the interface."""
+
+    #: False when the model does no work at all (``none``): the scene then skips it
+    active: ClassVar[bool] = True
+
+    @abstractmethod
+    def traction(self, geometry: Geometry) -> tuple[np.ndarray, np.ndarray]:
+        """Bending traction (f_n, f_t) on the fluids."""
+
+
+class FlowSolver(Plugin):
+    """Interfacial velocity of the Stokes flow driven by a traction jump."""
+
+    @abstractmethod
+    def velocity(self, geometry: Geometry, operators: BoundaryOperators,
+                 f_n: np.ndarray, f_t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Interfacial velocity (u_y, u_r) driven by the traction (f_n, f_t) on the fluids,
+        in units of (stress scale) * a / mu."""
+
+
+class Scene(Plugin):
+    """Kind of interface (drop, capsule, vesicle): its restoring force and its kinematics."""
+
+    #: True when nodes are material points (capsules): no tangential redistribution
+    material_nodes: ClassVar[bool] = False
