@@ -1,0 +1,1 @@
+"""Reusable test helpers for ehdframe plugin authors (contract checks of pluggable parts)."""
