@@ -1,0 +1,117 @@
+"""Differential geometry of an axisymmetric meridian given at the spectral nodes."""
+
+from __future__ import annotations
+
+from functools import cached_property
+
+import numpy as np
+
+from ehdframe.numerics.spectral import SpectralMeridian
+
+
+class Geometry:
+    """Meridian (y(alpha), r(alpha)) at N + 1 nodes pole to pole and what derives from it.
+
+    Outward normal n = (r', -y')/|x'| and tangent t = (y', r')/|x'| as (y, r) components
+    (primes: d/dalpha).  Curvatures are positive for a sphere: meridional
+    K_s = -(r' y'' - y' r'')/|x'|^3, azimuthal K_phi = n_r / r (limit n_r'/r' at the poles).
+    """
+
+    def __init__(self, spectral: SpectralMeridian, y: np.ndarray, r: np.ndarray):
+        self.spectral = spectral
+        self.y = np.asarray(y, dtype=float)
+        self.r = np.array(r, dtype=float)
+        self.r[[0, -1]] = 0.0
+        sp = spectral
+        self.y_a = sp.d_even @ self.y
+        self.r_a = sp.d_odd @ self.r
+        self.y_aa = sp.d_odd @ self.y_a
+        self.r_aa = sp.d_even @ self.r_a
+        self.metric = np.hypot(self.y_a, self.r_a)
+        self.n_y = self.r_a / self.metric
+        self.n_r = -self.y_a / self.metric
+        self.t_y = -self.n_r
+        self.t_r = self.n_y
+
+    @property
+    def n(self) -> int:
+        return self.spectral.n
+
+    @cached_property
+    def curvature_s(self) -> np.ndarray:
+        return -(self.r_a * self.y_aa - self.y_a * self.r_aa) / self.metric**3
+
+    @cached_property
+    def curvature_phi(self) -> np.ndarray:
+        return self.divide_by_r(self.n_r, parity="odd")
+
+    @cached_property
+    def mean_curvature(self) -> np.ndarray:
+        """H = (K_s + K_phi)/2 (1 on the unit sphere)."""
+        return 0.5 * (self.curvature_s + self.curvature_phi)
+
+    def divide_by_r(self, f: np.ndarray, parity: str = "odd") -> np.ndarray:
+        """f / r for an odd nodal field f (the result is even; L'Hopital f'/r' at the poles)."""
+        out = np.empty_like(f)
+        out[1:-1] = f[1:-1] / self.r[1:-1]
+        deriv = (self.spectral.d_odd @ f)[[0, -1]]
+        out[[0, -1]] = deriv / self.r_a[[0, -1]]
+        return out
+
+    def d_ds(self, f: np.ndarray, parity: str) -> np.ndarray:
+        """Arc-length derivative df/ds = f'/|x'| of a nodal field of the given parity."""
+        d = self.spectral.d_even if parity == "even" else self.spectral.d_odd
+        return (d @ f) / self.metric
+
+    @cached_property
+    def area(self) -> float:
+        return float(2.0 * np.pi * self.spectral.odd_weights @ (self.r * self.metric))
+
+    @cached_property
+    def volume(self) -> float:
+        return float(-np.pi * self.spectral.odd_weights @ (self.r**2 * self.y_a))
+
+    @cached_property
+    def centroid_y(self) -> float:
+        return float(-np.pi * self.spectral.odd_weights @ (self.r**2 * self.y * self.y_a)) / self.volume
+
+    @cached_property
+    def arc_length(self) -> float:
+        """Meridian length pole to pole."""
+        return float(np.pi * self.spectral.even_mean @ self.metric)
+
+    def integrate(self, f: np.ndarray) -> float:
+        """Surface integral Int f dS of an even nodal field f."""
+        return float(2.0 * np.pi * self.spectral.odd_weights @ (f * self.r * self.metric))
+
+    @cached_property
+    def _fine(self) -> tuple[np.ndarray, np.ndarray]:
+        fine = np.linspace(0.0, np.pi, 8 * self.n + 1)
+        sp = self.spectral
+        return sp.interpolation(fine, "even") @ self.y, sp.interpolation(fine, "odd") @ self.r
+
+    @cached_property
+    def deformation(self) -> float:
+        """DD = (L - B)/(L + B): L the extent along the axis, B the largest diameter."""
+        y_f, r_f = self._fine
+        length = y_f.max() - y_f.min()
+        breadth = 2.0 * r_f.max()
+        return float((length - breadth) / (length + breadth))
+
+    @cached_property
+    def min_neck_radius(self) -> float:
+        """Smallest radius away from the poles (pinch-off indicator)."""
+        r_f = self._fine[1]
+        inner = r_f[len(r_f) // 8: -len(r_f) // 8]
+        return float(inner.min())
+
+
+def initial_shape(spectral: SpectralMeridian, kind: str = "sphere", aspect: float = 1.0):
+    """Unit-volume-radius sphere or spheroid of axis ratio ``aspect`` (along y over equatorial
+    diameter) with the same volume as the unit sphere; nodes at equal polar angle."""
+    a = spectral.alpha
+    if kind == "sphere" or aspect == 1.0:
+        return Geometry(spectral, np.cos(a), np.sin(a))
+    semi_r = aspect ** (-1.0 / 3.0)
+    semi_y = aspect * semi_r
+    return Geometry(spectral, semi_y * np.cos(a), semi_r * np.sin(a))

@@ -1,0 +1,91 @@
+"""Boundary-integral operators on the current shape, as matrices acting on nodal values.
+
+One :class:`BoundaryOperators` is built per shape (per right-hand-side evaluation).  The
+geometry at the quadrature points and the elliptic integrals of every (target, quadrature
+point) pair are computed once and shared by the Laplace single and double layers and the
+Stokeslet; each operator is assembled only when a model asks for it.
+"""
+
+from __future__ import annotations
+
+from functools import cached_property
+
+import numpy as np
+
+from ehdframe.numerics.geometry import Geometry
+from ehdframe.numerics.quadrature import TargetQuadrature
+from ehdframe.numerics.ring_kernels import RingPairs
+
+
+#: quadrature points closer than this (in alpha) to their target get y - y0, r - r0 from a
+#: Taylor expansion at the target: plain differences of interpolated values carry an absolute
+#: rounding error ~1e-16 that the double layer at a pole target amplifies like 1/d^2
+TAYLOR_RADIUS = 1e-3
+TAYLOR_ORDER = 5
+
+
+def _taylor_difference(geometry: Geometry, field: np.ndarray, parity: str,
+                       offsets: np.ndarray) -> np.ndarray:
+    """f(alpha_i + delta) - f(alpha_i) = sum_k f^(k)(alpha_i) delta^k / k!, k <= TAYLOR_ORDER."""
+    sp = geometry.spectral
+    out = np.zeros_like(offsets)
+    deriv, term = field, np.ones_like(offsets)
+    for k in range(1, TAYLOR_ORDER + 1):
+        deriv = (sp.d_even if parity == "even" else sp.d_odd) @ deriv
+        parity = "odd" if parity == "even" else "even"
+        term = term * offsets / k
+        out += deriv[:, None] * term
+    return out
+
+
+class BoundaryOperators:
+    """Laplace and Stokes ring-kernel operators for a :class:`Geometry`."""
+
+    def __init__(self, geometry: Geometry, quadrature: TargetQuadrature):
+        self.geometry = geometry
+        self.quadrature = quadrature
+
+    @cached_property
+    def _quad_geometry(self):
+        g, q = self.geometry, self.quadrature
+        y = q.interp_even @ g.y
+        r = q.interp_odd @ g.r
+        y_a = q.interp_odd @ g.y_a
+        r_a = q.interp_even @ g.r_a
+        metric = np.hypot(y_a, r_a)
+        return y, r, r_a / metric, -y_a / metric, q.weights * metric
+
+    @cached_property
+    def pairs(self) -> RingPairs:
+        g, q = self.geometry, self.quadrature
+        y, r, *_ = self._quad_geometry
+        y0, r0 = np.broadcast_to(g.y[:, None], y.shape), np.broadcast_to(g.r[:, None], y.shape)
+        yh, dr = y - y0, r - r0
+        near = np.abs(q.offsets) < TAYLOR_RADIUS
+        yh[near] = _taylor_difference(g, g.y, "even", q.offsets)[near]
+        dr[near] = _taylor_difference(g, g.r, "odd", q.offsets)[near]
+        return RingPairs(y0, r0, y0 + yh, r0 + dr, yh=yh, dr=dr)
+
+    def _assemble(self, kernel: np.ndarray, parity: str) -> np.ndarray:
+        weights = self._quad_geometry[4]
+        interp = self.quadrature.interp_even if parity == "even" else self.quadrature.interp_odd
+        return np.einsum("iq,iqj->ij", weights * kernel, interp, optimize=True)
+
+    @cached_property
+    def laplace_single(self) -> np.ndarray:
+        """S[sigma](x_i) = Int sigma(x) / (4 pi |x - x_i|) dS(x)."""
+        return self._assemble(self.pairs.laplace_single, "even")
+
+    @cached_property
+    def laplace_double(self) -> np.ndarray:
+        """D[mu](x_i) = PV Int mu(x) n(x) . grad_x (1/(4 pi |x - x_i|)) dS(x) (-1/2 for mu = 1)."""
+        _, _, n_y, n_r, _ = self._quad_geometry
+        return self._assemble(self.pairs.laplace_double(n_y, n_r), "even")
+
+    @cached_property
+    def stokes_single(self) -> np.ndarray:
+        """Block matrix [[Syy, Syr], [Sry, Srr]] with u = S @ [f_y, f_r] / (8 pi):
+        u(x_i) = (1/(8 pi)) Int G(x_i, x) f(x) dS(x), G = I/|x| + x x/|x|^3."""
+        m_yy, m_yr, m_ry, m_rr = self.pairs.stokeslet
+        return np.block([[self._assemble(m_yy, "even"), self._assemble(m_yr, "odd")],
+                         [self._assemble(m_ry, "even"), self._assemble(m_rr, "odd")]])

@@ -1,0 +1,75 @@
+"""Target-specific quadrature of meridian integrals with a log-singular kernel.
+
+For the target node alpha_i, Int_0^pi k(alpha; alpha_i) f(alpha) dalpha is split at alpha_i
+into [0, alpha_i] and [alpha_i, pi] (at pi/2 for a pole target) and each piece is integrated by
+the tanh-sinh (double-exponential) rule (Takahasi & Mori 1974), which converges
+exponentially for integrands with logarithmic singularities at the ends of the interval and
+resolves the near-singularities next to the poles: the mirror image of the target at
+-alpha_i (and 2 pi - alpha_i), where the ring kernel has its second log singularity.
+The density f is the spectral interpolant of its nodal values, so the rule is a matrix
+acting on nodal values.  Points and interpolation matrices depend only on N: they are built
+once per discretisation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from ehdframe.numerics.spectral import SpectralMeridian
+
+
+def tanh_sinh(levels: int, u_max: float = 2.95) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Tanh-sinh rule on [0, 1]: points x, weights w, and 1 - x (free of cancellation).
+
+    ``levels`` points on each side of the centre: 2 * levels + 1 in all.
+    """
+    h = u_max / levels
+    u = h * np.arange(-levels, levels + 1)
+    arg = 0.5 * np.pi * np.sinh(u)
+    x = 1.0 / (1.0 + np.exp(-2.0 * arg))        # (1 + tanh(arg)) / 2
+    one_minus = 1.0 / (1.0 + np.exp(2.0 * arg))  # (1 - tanh(arg)) / 2
+    w = h * 0.25 * np.pi * np.cosh(u) / np.cosh(arg) ** 2
+    return x, w, one_minus
+
+
+@dataclass
+class TargetQuadrature:
+    """Quadrature points alpha_q (N+1, Q) and weights w_q for each target node, and the
+    interpolation matrices from nodal values to those points for even and odd fields."""
+
+    spectral: SpectralMeridian
+    levels: int = 24
+
+    def __post_init__(self):
+        alpha = self.spectral.alpha
+        x, w, one_minus = tanh_sinh(self.levels)
+        lo = alpha.copy()
+        lo[0] = lo[-1] = 0.5 * np.pi  # pole targets: split the meridian at the equator
+        # left piece [0, lo], right piece [lo, pi]; the target is the shared end point, and
+        # offsets from it are formed directly so that no point rounds onto the target
+        left = lo[:, None] - lo[:, None] * one_minus[None, :]
+        right = lo[:, None] + (np.pi - lo)[:, None] * x[None, :]
+        self.points = np.concatenate([left, right], axis=1)
+        # alpha_q - alpha_i, formed without cancellation
+        off_left = -lo[:, None] * one_minus[None, :]
+        off_right = (np.pi - lo)[:, None] * x[None, :]
+        off_left[0], off_right[0] = 0.5 * np.pi * x, 0.5 * np.pi + off_right[0]
+        off_left[-1], off_right[-1] = -0.5 * np.pi - 0.5 * np.pi * one_minus, -0.5 * np.pi * one_minus
+        self.offsets = np.concatenate([off_left, off_right], axis=1)
+        self.weights = np.concatenate([lo[:, None] * w, (np.pi - lo)[:, None] * w], axis=1)
+
+    @property
+    def size(self) -> int:
+        return self.points.shape[1]
+
+    @cached_property
+    def interp_even(self) -> np.ndarray:
+        """(N+1, Q, N+1): nodal values of an even field -> values at the points."""
+        return self.spectral.interpolation(self.points, "even")
+
+    @cached_property
+    def interp_odd(self) -> np.ndarray:
+        return self.spectral.interpolation(self.points, "odd")

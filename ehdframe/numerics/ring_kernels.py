@@ -1,0 +1,153 @@
+"""Axisymmetric ring kernels: the 3-D Laplace and Stokes free-space kernels integrated over
+the azimuth in closed form with complete elliptic integrals (NUMERICS.md §9; Pozrikidis 1992,
+"Boundary integral and singularity methods for linearized viscous flow", §2.4 and §7.2).
+
+Field point (y0, r0), ring point (y, r), yh = y - y0, s = yh^2 + r^2 + r0^2,
+P^2 = s + 2 r r0, d^2 = s - 2 r r0, m = 4 r r0 / P^2, and the azimuthal integrals
+I_kl = Int_0^2pi cos^l(phi) dphi / (s - 2 r r0 cos phi)^(k/2).
+Near the axis (b = 2 r r0 / s small) the closed forms cancel catastrophically; there the
+binomial series I_kl = s^(-k/2) sum_j ((k/2)_j / j!) b^j Int cos^(j+l) is used instead.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from scipy.special import ellipe, ellipkm1
+
+#: below this b = 2 r r0 / s the series is used (its terms fall like b^j)
+SERIES_SWITCH = 0.15
+SERIES_TERMS = 48
+
+
+def _cos_power_integrals(pmax: int) -> np.ndarray:
+    """Int_0^2pi cos^p(phi) dphi for p = 0..pmax."""
+    out = np.zeros(pmax + 1)
+    out[0] = 2.0 * np.pi
+    for p in range(2, pmax + 1, 2):
+        out[p] = out[p - 2] * (p - 1) / p
+    return out
+
+
+_COSINT = _cos_power_integrals(SERIES_TERMS + 4)
+
+
+def _series(k: int, l: int, s: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Binomial series of I_kl for small b."""
+    j = np.arange(SERIES_TERMS)
+    coeff = np.ones(SERIES_TERMS)
+    coeff[1:] = np.cumprod((0.5 * k + j[:-1]) / (j[:-1] + 1.0))
+    coeff = coeff * _COSINT[j + l]
+    keep = coeff != 0.0
+    powers = b[..., None] ** j[keep]
+    return s ** (-0.5 * k) * (powers @ coeff[keep])
+
+
+@dataclass
+class RingPairs:
+    """Everything the ring kernels need for arrays of (field point, ring point) pairs.
+
+    Elliptic integrals are evaluated once here and shared by every kernel (Laplace single and
+    double layer, Stokeslet).
+    """
+
+    y0: np.ndarray
+    r0: np.ndarray
+    y: np.ndarray
+    r: np.ndarray
+    #: optional y - y0 and r - r0 when known more accurately than the plain differences
+    #: (quadrature points next to the field point, see :mod:`ehdframe.numerics.quadrature`)
+    yh: np.ndarray | None = None
+    dr: np.ndarray | None = None
+
+    def __post_init__(self):
+        if self.yh is None:
+            self.yh = self.y - self.y0
+        if self.dr is None:
+            self.dr = self.r - self.r0
+        rr = self.r * self.r0
+        self.s = self.yh**2 + self.r**2 + self.r0**2
+        self.p2 = self.s + 2.0 * rr
+        self.d2 = self.yh**2 + self.dr**2
+        self.b = 2.0 * rr / self.s
+        self.near_axis = self.b < SERIES_SWITCH
+        far = ~self.near_axis
+        self._far = far
+        pf = self.d2[far] / self.p2[far]  # 1 - m, computed without cancellation
+        self.K = ellipkm1(pf)
+        self.E = ellipe(1.0 - pf)
+
+    def series(self, k: int, l: int) -> np.ndarray:
+        """I_kl on the near-axis pairs (binomial series), cached."""
+        cache = self.__dict__.setdefault("_series", {})
+        if (k, l) not in cache:
+            na = self.near_axis
+            cache[(k, l)] = _series(k, l, self.s[na], self.b[na])
+        return cache[(k, l)]
+
+    def _assemble(self, near: np.ndarray, far: np.ndarray) -> np.ndarray:
+        out = np.empty_like(self.s)
+        out[self.near_axis] = near
+        out[self._far] = far
+        return out
+
+    def _far_parts(self):
+        """Far-from-axis values: yh, r, r0, P, d^2, K, E restricted to those pairs."""
+        f = self._far
+        return self.yh[f], self.r[f], self.r0[f], np.sqrt(self.p2[f]), self.d2[f], self.K, self.E
+
+    def _near_parts(self):
+        na = self.near_axis
+        return self.yh[na], self.r[na], self.r0[na]
+
+    # -- kernels -----------------------------------------------------------------------------
+    # In the far branch the closed forms are rearranged so that no two terms of size 1/d^2
+    # cancel as the ring point approaches the field point (d -> 0); the remaining quotients
+    # such as yh (r - r0) / d^2 stay bounded.
+    @cached_property
+    def laplace_single(self) -> np.ndarray:
+        """Int_0^2pi r dphi / (4 pi |x - x0|) = r I_10 / (4 pi) = r K / (pi P)."""
+        yh, r, r0, p, d2, K, E = self._far_parts()
+        _, rn, _ = self._near_parts()
+        return self._assemble(rn * self.series(1, 0) / (4 * np.pi), r * K / (np.pi * p))
+
+    def laplace_double(self, n_y: np.ndarray, n_r: np.ndarray) -> np.ndarray:
+        """Int_0^2pi r dphi n . grad_x (1/(4 pi |x - x0|)), n outward at the ring point:
+        -(r/4pi) [(n_y yh + n_r r) I_30 - n_r r0 I_31]
+        = -(1/(2 pi P)) [n_r K + (2 r n_y yh + n_r (r^2 - r0^2 - yh^2)) E / d^2]."""
+        n_y = np.broadcast_to(n_y, self.s.shape)
+        n_r = np.broadcast_to(n_r, self.s.shape)
+        yh, r, r0, p, d2, K, E = self._far_parts()
+        f = self._far
+        ny, nr, dr = n_y[f], n_r[f], self.dr[f]
+        far = -(nr * K + (2 * r * ny * yh + nr * dr * (r + r0) - nr * yh**2) * E / d2) / (2 * np.pi * p)
+        yhn, rn, r0n = self._near_parts()
+        na = self.near_axis
+        near = -(rn / (4 * np.pi)) * ((n_y[na] * yhn + n_r[na] * rn) * self.series(3, 0)
+                                     - n_r[na] * r0n * self.series(3, 1))
+        return self._assemble(near, far)
+
+    @cached_property
+    def stokeslet(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Ring Stokeslet (M_yy, M_yr, M_ry, M_rr): u_a(x0) = (1/(8 pi mu)) Int M_ab f_b dl,
+        first index at the field point, second at the ring (G = I/|x| + x x/|x|^3):
+        M_yy = r (I_10 + yh^2 I_30), M_yr = r yh (r I_30 - r0 I_31),
+        M_ry = r yh (r I_31 - r0 I_30), M_rr = r (I_11 + (r^2 + r0^2) I_31 - r r0 (I_30 + I_32))."""
+        yh, r, r0, p, d2, K, E = self._far_parts()
+        dr = self.dr[self._far]
+        e_d2 = E / d2
+        f_yy = 4 * r * (K + yh**2 * e_d2) / p
+        f_yr = 2 * yh * (K - (yh**2 - dr * (r0 + r)) * e_d2) / p
+        f_ry = 2 * r * yh * (-K + (yh**2 + dr * (r + r0)) * e_d2) / (r0 * p)
+        f_rr = 2 * ((2 * yh**2 + r**2 + r0**2) * K - (p**2 + yh**2 * (yh**2 + r**2 + r0**2) / d2) * E) / (r0 * p)
+        yh, r, r0 = self._near_parts()
+        i10, i11 = self.series(1, 0), self.series(1, 1)
+        i30, i31, i32 = self.series(3, 0), self.series(3, 1), self.series(3, 2)
+        n_yy = r * (i10 + yh**2 * i30)
+        n_yr = r * yh * (r * i30 - r0 * i31)
+        n_ry = r * yh * (r * i31 - r0 * i30)
+        n_rr = r * (i11 + (r**2 + r0**2) * i31 - r * r0 * (i30 + i32))
+        return (self._assemble(n_yy, f_yy), self._assemble(n_yr, f_yr),
+                self._assemble(n_ry, f_ry), self._assemble(n_rr, f_rr))

@@ -1,0 +1,125 @@
+"""Spectral representation of an axisymmetric meridian.
+
+The meridian is parametrised by alpha in [0, pi] (north pole alpha = 0 on +y, south pole
+alpha = pi) and sampled at the N + 1 equispaced nodes alpha_j = pi j / N, poles included.
+Reflection through the axis (alpha -> -alpha) maps the surface onto itself, so every nodal
+field is either *even* (y, scalars such as potentials, normal components, y-components) or
+*odd* (r, tangential components, r-components) in alpha.  Extending by parity gives a
+2 pi-periodic function sampled at 2N points, for which trigonometric interpolation is
+spectrally accurate up to and including the poles (Trefethen, "Spectral Methods in MATLAB",
+ch. 3; Veerapaneni et al., J. Comput. Phys. 228, 2009).
+"""
+
+from __future__ import annotations
+
+from functools import cached_property
+
+import numpy as np
+
+
+def periodic_cardinal(x: np.ndarray, n: int) -> np.ndarray:
+    """Cardinal function of 2n-point trigonometric interpolation, S(x) = sin(n x) cot(x/2)/(2n).
+
+    S(0) = 1 and S(pi k / n) = 0 for the other grid points.
+    """
+    x = np.asarray(x, dtype=float)
+    half = np.tan(0.5 * x)
+    small = np.abs(np.sin(0.5 * x)) < 1e-15
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out = np.sin(n * x) / (2.0 * n * half)
+    return np.where(small, 1.0, out)
+
+
+class SpectralMeridian:
+    """Differentiation, interpolation and integration of even/odd nodal fields, N intervals."""
+
+    def __init__(self, n: int):
+        if n < 4:
+            raise ValueError("need at least 4 intervals")
+        self.n = n
+        self.alpha = np.pi * np.arange(n + 1) / n
+
+    # -- parity extension to the 2n-point periodic grid -------------------------------------
+    @cached_property
+    def _extend_even(self) -> np.ndarray:
+        n = self.n
+        ext = np.zeros((2 * n, n + 1))
+        ext[np.arange(n + 1), np.arange(n + 1)] = 1.0
+        ext[np.arange(n + 1, 2 * n), 2 * n - np.arange(n + 1, 2 * n)] = 1.0
+        return ext
+
+    @cached_property
+    def _extend_odd(self) -> np.ndarray:
+        n = self.n
+        ext = np.zeros((2 * n, n + 1))
+        inner = np.arange(1, n)
+        ext[inner, inner] = 1.0
+        ext[np.arange(n + 1, 2 * n), 2 * n - np.arange(n + 1, 2 * n)] = -1.0
+        return ext
+
+    @cached_property
+    def _periodic_derivative(self) -> np.ndarray:
+        n = self.n
+        k = np.arange(2 * n)
+        diff = k[:, None] - k[None, :]
+        with np.errstate(divide="ignore"):
+            mat = 0.5 * (-1.0) ** diff / np.tan(diff * np.pi / (2 * n))
+        mat[diff == 0] = 0.0
+        return mat
+
+    @cached_property
+    def d_even(self) -> np.ndarray:
+        """d/dalpha of an even field (result odd), (N+1, N+1)."""
+        mat = (self._periodic_derivative @ self._extend_even)[: self.n + 1]
+        mat[[0, -1]] = 0.0
+        return mat
+
+    @cached_property
+    def d_odd(self) -> np.ndarray:
+        """d/dalpha of an odd field (result even), (N+1, N+1)."""
+        return (self._periodic_derivative @ self._extend_odd)[: self.n + 1]
+
+    # -- interpolation ------------------------------------------------------------------------
+    def interpolation(self, x: np.ndarray, parity: str) -> np.ndarray:
+        """Matrix mapping nodal values of a field of the given parity to its values at x.
+
+        Shape ``x.shape + (N+1,)``.
+        """
+        grid = np.pi * np.arange(2 * self.n) / self.n
+        card = periodic_cardinal(np.asarray(x)[..., None] - grid, self.n)
+        ext = self._extend_even if parity == "even" else self._extend_odd
+        return card @ ext
+
+    # -- integration ----------------------------------------------------------------------------
+    @cached_property
+    def odd_weights(self) -> np.ndarray:
+        """Weights w with Int_0^pi f dalpha = w @ f for an odd field f (exact for its sine series).
+
+        Areas (r |x'|), volumes (r^2 y') and similar integrands are odd.
+        """
+        n = self.n
+        j = np.arange(1, n)
+        k = np.arange(1, n, 2)
+        w = np.zeros(n + 1)
+        w[1:n] = (2.0 / n) * (np.sin(np.outer(j, k) * np.pi / n) @ (2.0 / k))
+        return w
+
+    @cached_property
+    def even_mean(self) -> np.ndarray:
+        """Weights giving the mean over [0, pi] of an even field (trapezoid = exact for cosines)."""
+        w = np.full(self.n + 1, 1.0 / self.n)
+        w[[0, -1]] *= 0.5
+        return w
+
+    @cached_property
+    def antiderivative_even(self) -> np.ndarray:
+        """Matrix of f -> Int_0^alpha (f - mean f) for an even f (result odd, zero at the poles)."""
+        n = self.n
+        # cosine coefficients a_k (DCT-I) and Int_0^alpha cos(k a) = sin(k alpha)/k
+        k = np.arange(1, n)
+        j = np.arange(n + 1)
+        weights = np.full(n + 1, 2.0 / n)
+        weights[[0, -1]] = 1.0 / n
+        coeff = np.cos(np.outer(k, j) * np.pi / n) * weights  # (n-1, n+1)
+        sines = np.sin(np.outer(j, k) * np.pi / n) / k        # (n+1, n-1)
+        return sines @ coeff
