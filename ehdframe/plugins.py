@@ -21,6 +21,10 @@ DEFAULT_PLUGINS = (
     "ehdframe.models.flow.stokes",
     "ehdframe.models.bending.none",
     "ehdframe.models.scenes.drop",
+    "ehdframe.models.membranes.skalak",
+    "ehdframe.models.membranes.neo_hookean",
+    "ehdframe.models.membranes.mooney_rivlin",
+    "ehdframe.models.membranes.hookean",
 )
 
 #: kind -> (registration hook, base class)
