@@ -1,0 +1,151 @@
+"""Command line: ``ehdframe run | validate | plugins``.
+
+Exit codes: 0 run completed or steady (or command succeeded); 1 run ended in breakup, failure
+or interruption; 2 user error (bad config, unknown plugin, unreadable file, bad usage);
+130 interrupted by Ctrl-C outside the simulation's own handling.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+import ehdframe
+from ehdframe import plugins
+from ehdframe.config import load_config, resolve
+from ehdframe.config.assemble import COMMON_KEYS, SLOTS
+from ehdframe.config.loading import allowed_text
+from ehdframe.errors import EhdframeError, NumericalFailure
+
+OK_STATUSES = ("completed", "steady")
+
+
+def _err(message: str) -> None:
+    """Print a user-facing error, every line prefixed ``error: `` (no traceback)."""
+    for line in str(message).splitlines() or [""]:
+        print(f"error: {line}", file=sys.stderr)
+
+
+def _load(args: argparse.Namespace) -> tuple[Any, Any, dict]:
+    cfg = load_config(args.file, args.set or [])
+    if getattr(args, "output", None) is not None:
+        cfg = cfg.model_copy(update={"output": cfg.output.model_copy(
+            update={"dir": str(args.output)})})
+    components, resolved = resolve(cfg)
+    return cfg, components, resolved
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    cfg, components, resolved = _load(args)
+    outdir = Path(cfg.output.dir)
+    try:
+        outdir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        _err(f"output.dir: cannot create run directory {str(outdir)!r}: "
+             f"{exc.strerror or exc}")
+        return 2
+    from ehdframe.simulation import run_simulation  # lazy: heavy numerics
+
+    summary = run_simulation(cfg, components, resolved, outdir, quiet=args.quiet)
+    status = summary.get("status", "failed")
+    if not args.quiet:
+        t_final, steps = summary.get("t_final"), summary.get("steps")
+        print(f"{status}: t_final={t_final} steps={steps} -> {outdir}"
+              + (f" ({summary['message']})" if summary.get("message") else ""))
+    return 0 if status in OK_STATUSES else 1
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    _, _, resolved = _load(args)
+    print("OK")
+    print(yaml.safe_dump(resolved, sort_keys=False), end="")
+    return 0
+
+
+def _type_name(annotation: Any) -> str:
+    if isinstance(annotation, type):
+        return annotation.__name__
+    return str(annotation).replace("typing.", "")
+
+
+def describe_plugins(registry: plugins.Registry) -> str:
+    """Human-readable listing of every registered implementation with its Params."""
+    lines = []
+    common = {SLOTS[slot][0]: {p.rsplit(".", 1)[1]: p for p in paths}
+              for slot, paths in COMMON_KEYS.items()}
+    for kind in plugins.KINDS:
+        lines.append(f"{kind}:")
+        table = registry.classes.get(kind, {})
+        if not table:
+            lines.append("  (none registered)")
+        for name, klass in table.items():
+            lines.append(f"  {name}" + (f" — {klass.description}" if klass.description else ""))
+            for fname, info in klass.Params.model_fields.items():
+                default = "required" if info.is_required() else repr(
+                    info.get_default(call_default_factory=True))
+                desc = info.description or ""
+                allowed = allowed_text(fname, info)
+                if allowed and "Allowed" not in desc:
+                    desc = f"{desc} [allowed: {allowed}]".strip()
+                where = common.get(kind, {}).get(fname)
+                source = f"default {default}" + (f", set as {where}" if where else "")
+                lines.append(f"      {fname} ({_type_name(info.annotation)}, {source}): "
+                             f"{desc}".rstrip(": "))
+    return "\n".join(lines)
+
+
+def cmd_plugins(args: argparse.Namespace) -> int:
+    print(describe_plugins(plugins.get_registry()))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="ehdframe", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=ehdframe.__version__)
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    overrides = dict(action="append", default=[], metavar="KEY.PATH=VALUE",
+                     help="override a config value (YAML syntax), repeatable")
+    run = sub.add_parser("run", help="run a simulation from a YAML config")
+    run.add_argument("file", help="YAML run configuration")
+    run.add_argument("-o", "--output", help="run directory (overrides output.dir)")
+    run.add_argument("--set", **overrides)
+    run.add_argument("--quiet", action="store_true", help="no progress output")
+    run.set_defaults(func=cmd_run)
+    val = sub.add_parser("validate", help="check a config and print it fully resolved")
+    val.add_argument("file", help="YAML run configuration")
+    val.add_argument("--set", **overrides)
+    val.set_defaults(func=cmd_validate)
+    plug = sub.add_parser("plugins", help="list registered implementations and parameters")
+    plug.set_defaults(func=cmd_plugins)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point; returns the exit code."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help, --version, usage errors
+        return exc.code if isinstance(exc.code, int) else 2
+    if args.command is None:
+        parser.print_help(sys.stderr)
+        return 2
+    try:
+        return args.func(args)
+    except KeyboardInterrupt:
+        _err("interrupted")
+        return 130
+    except NumericalFailure as exc:
+        _err(f"{exc.status}: {exc}")
+        return 1
+    except EhdframeError as exc:
+        _err(str(exc))
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

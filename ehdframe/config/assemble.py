@@ -1,0 +1,137 @@
+"""Plugin selection and parameter resolution: a RunConfig -> instantiated components.
+
+For each kind the selected class's ``Params`` is validated with the *common keys* of the config
+that it declares (e.g. ``field.ca`` for an electrostatics model whose Params has ``ca``) merged
+with the kind's ``params`` block.  Common keys must be set in their own block, not in
+``params``.  Errors name full config paths.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from pydantic import ValidationError
+
+from ehdframe import plugins
+from ehdframe.config.loading import format_validation_error
+from ehdframe.config.schema import RunConfig
+from ehdframe.errors import ConfigError
+from ehdframe.interfaces import (BendingModel, ElectrostaticsModel, FlowSolver, MembraneLaw,
+                                 Plugin, Scene)
+
+
+@dataclass
+class ResolvedComponents:
+    """The instantiated plugins of a run (``membrane`` is None when not needed, see resolve)."""
+
+    scene: Scene
+    electrostatics: ElectrostaticsModel
+    membrane: MembraneLaw | None
+    bending: BendingModel
+    flow: FlowSolver
+
+
+#: attribute of ResolvedComponents -> (registry kind, label, name path, params path or None)
+SLOTS = {
+    "scene": ("scene", "scene", "scene", None),
+    "electrostatics": ("electrostatics", "electrostatics model", "field.model", "field.params"),
+    "membrane": ("membrane_law", "membrane law", "membrane.law", "membrane.params"),
+    "bending": ("bending", "bending model", "bending.model", None),
+    "flow": ("flow_solver", "flow solver", "flow.solver", "flow.params"),
+}
+
+#: attribute -> config paths of the common keys offered to the plugin's Params (by last part)
+COMMON_KEYS = {
+    "scene": ("fluid.viscosity_ratio", "fluid.t_h"),
+    "electrostatics": ("field.ca", "field.sigma_r", "field.eps_r", "field.c_m", "field.g_m",
+                       "fluid.t_h"),
+    "membrane": (),
+    "bending": ("bending.kappa_b",),
+    "flow": ("fluid.viscosity_ratio",),
+}
+
+
+def _get(data: dict, path: str) -> Any:
+    for part in path.split("."):
+        data = data[part]
+    return data
+
+
+def _resolve_params(klass: type[Plugin], slot: str, dumped: dict) -> tuple[Any, dict, list]:
+    """(Params instance or None, params to record in the resolved dict, error lines)."""
+    fields = klass.Params.model_fields
+    common = {p.rsplit(".", 1)[1]: p for p in COMMON_KEYS[slot]}
+    params_path = SLOTS[slot][3]
+    given = dict(_get(dumped, params_path)) if params_path else {}
+    errors = []
+    for key in list(given):
+        if key in common:
+            errors.append(f"{params_path}.{key}: set it as {common[key]}, "
+                          f"not in {params_path}")
+        elif key not in fields:
+            allowed = ", ".join(k for k in fields if k not in common) or "(none)"
+            errors.append(f"{params_path}.{key}: unknown key for {klass.name!r}; "
+                          f"allowed keys: {allowed}")
+        else:
+            continue
+        del given[key]
+    values = {k: _get(dumped, p) for k, p in common.items() if k in fields} | given
+    try:
+        params = klass.Params.model_validate(values)
+    except ValidationError as exc:
+        errors += format_validation_error(exc, klass.Params, params_path or SLOTS[slot][2],
+                                          paths={k: common[k] for k in common if k in fields})
+        return None, given, errors
+    recorded = {k: v for k, v in params.model_dump(mode="json").items() if k not in common}
+    return params, recorded, errors
+
+
+def resolve(cfg: RunConfig, registry: plugins.Registry | None = None,
+            ) -> tuple[ResolvedComponents, dict]:
+    """Select and instantiate the plugins named by ``cfg``; return them and the resolved config
+    (``cfg.model_dump(mode="json")`` with every plugin's full params filled in).
+
+    The membrane law is instantiated when the scene has material nodes (capsules) or the
+    ``membrane`` block is set explicitly; otherwise an unregistered law gives ``None``.
+    """
+    registry = registry if registry is not None else plugins.get_registry()
+    dumped = cfg.model_dump(mode="json")
+    errors: list[str] = []
+    classes: dict[str, type[Plugin] | None] = {}
+    for slot, (kind, label, name_path, _) in SLOTS.items():
+        name, table = _get(dumped, name_path), registry.classes.get(kind, {})
+        if name in table:
+            classes[slot] = table[name]
+            continue
+        classes[slot] = None
+        if slot == "membrane" and "membrane" not in cfg.model_fields_set:
+            continue  # decided below, once the scene is known
+        errors.append(f"{name_path}: {name!r} is not a registered {label}; "
+                      f"registered: {', '.join(table) or '(none)'}")
+    scene_cls = classes["scene"]
+    if (classes["membrane"] is None and "membrane" not in cfg.model_fields_set
+            and scene_cls is not None and scene_cls.material_nodes):
+        table = registry.classes.get("membrane_law", {})
+        errors.append(f"membrane.law: {cfg.membrane.law!r} is not a registered membrane law "
+                      f"(scene {cfg.scene!r} needs one); registered: "
+                      f"{', '.join(table) or '(none)'}")
+    instances: dict[str, Plugin | None] = {}
+    for slot, klass in classes.items():
+        instances[slot] = None
+        if klass is None:
+            continue
+        params, recorded, errs = _resolve_params(klass, slot, dumped)
+        errors += errs
+        if params is None:
+            continue
+        if SLOTS[slot][3]:
+            section, _ = SLOTS[slot][3].split(".")
+            dumped[section]["params"] = recorded
+        try:
+            instances[slot] = klass(params)
+        except ValueError as exc:
+            errors.append(f"{SLOTS[slot][2]}: {klass.name!r} rejected its parameters: {exc}")
+    if errors:
+        raise ConfigError("\n".join(errors))
+    return ResolvedComponents(**instances), dumped

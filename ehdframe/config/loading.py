@@ -1,0 +1,184 @@
+"""Reading a YAML run configuration, ``--set`` overrides, readable validation errors."""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ValidationError
+
+from ehdframe.errors import ConfigError
+from ehdframe.config.schema import RunConfig
+
+
+class _Loader(yaml.SafeLoader):
+    """SafeLoader that also reads ``1e-5`` (YAML 1.2 style, no dot) as a float."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."))
+
+
+def _no_duplicates(loader: _Loader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    seen = set()
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"duplicate key {key!r}", key_node.start_mark)
+        seen.add(key)
+    return loader.construct_mapping(node, deep=deep)
+
+
+_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _no_duplicates)
+
+
+def parse_yaml(text: str, source: str = "<string>") -> Any:
+    """``yaml.safe_load`` (plus YAML 1.2 floats); syntax errors become ConfigError."""
+    try:
+        return yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise ConfigError(f"{where}: YAML syntax error: {problem}") from None
+
+
+def read_config_file(path: str | Path) -> dict:
+    """The top-level mapping of a YAML file (an empty file gives ``{}``)."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        reason = getattr(exc, "strerror", None) or str(exc)
+        raise ConfigError(f"{path}: cannot read config file: {reason}") from None
+    data = parse_yaml(text, str(path))
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: top level must be a mapping of keys, "
+                          f"got {type(data).__name__}")
+    return data
+
+
+_KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_\-]*$")
+
+
+def parse_override(text: str) -> tuple[list[str], Any]:
+    """``"a.b.c=value"`` -> (["a", "b", "c"], yaml value)."""
+    key, sep, raw = text.partition("=")
+    parts = key.strip().split(".")
+    if not sep or not all(_KEY.match(p) for p in parts):
+        raise ConfigError(f"--set {text!r}: malformed override; expected key.path=value "
+                          "(e.g. geometry.n=64)")
+    try:
+        value = parse_yaml(raw, "--set")
+    except ConfigError as exc:
+        raise ConfigError(f"--set {text!r}: value is not valid YAML ({exc})") from None
+    return parts, value
+
+
+def apply_overrides(data: dict, overrides: Iterable[str]) -> dict:
+    """Apply ``key.path=value`` overrides in place (creating nested mappings) and return data."""
+    for text in overrides:
+        parts, value = parse_override(text)
+        node = data
+        for i, part in enumerate(parts[:-1]):
+            child = node.setdefault(part, {})
+            if child is None:
+                child = node[part] = {}
+            if not isinstance(child, dict):
+                raise ConfigError(f"--set {text!r}: {'.'.join(parts[:i + 1])} is "
+                                  f"{child!r}, not a mapping")
+            node = child
+        node[parts[-1]] = value
+    return data
+
+
+def _field_at(model: type[BaseModel] | None, loc: Sequence) -> tuple[type | None, Any]:
+    """(model owning the last key of loc, its FieldInfo) walking nested models."""
+    info = None
+    for i, key in enumerate(loc):
+        if model is None or not isinstance(key, str) or key not in model.model_fields:
+            return (model if i == len(loc) - 1 else None), None
+        info = model.model_fields[key]
+        if i < len(loc) - 1:
+            ann = info.annotation
+            model = ann if isinstance(ann, type) and issubclass(ann, BaseModel) else None
+    return model, info
+
+
+def allowed_text(name: str, info: Any) -> str:
+    """What a field accepts: its ``allowed`` note, else its numeric constraints."""
+    extra = info.json_schema_extra if info is not None else None
+    if isinstance(extra, dict) and "allowed" in extra:
+        return str(extra["allowed"])
+    ops = {"gt": ">", "ge": ">=", "lt": "<", "le": "<="}
+    bounds = [f"{name} {ops[op]} {getattr(m, op)}" for m in (info.metadata if info else ())
+              for op in ops if getattr(m, op, None) is not None]
+    return ", ".join(bounds)
+
+
+def _value_repr(value: Any) -> str:
+    if isinstance(value, float) and not math.isfinite(value):
+        return str(value)
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def format_validation_error(exc: ValidationError, model: type[BaseModel] | None = None,
+                            prefix: str = "", paths: dict[str, str] | None = None) -> list[str]:
+    """One line per error: ``<dotted.path>: <bad value> — <problem>; allowed: <range>``.
+
+    ``paths`` maps a first loc key to the config path it came from (plugin common keys).
+    """
+    lines = []
+    for err in exc.errors(include_url=False):
+        loc = [str(k) for k in err["loc"]]
+        head = (paths or {}).get(loc[0]) if loc else None
+        path = head or ".".join(p for p in [prefix, *loc] if p)
+        owner, info = _field_at(model, err["loc"])
+        kind, msg = err["type"], err["msg"]
+        if kind == "extra_forbidden":
+            keys = ", ".join(owner.model_fields) if owner else "(none)"
+            lines.append(f"{path}: unknown key; allowed keys: {keys}")
+            continue
+        if kind == "missing":
+            problem = "required key missing"
+        elif kind in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
+            problem = "out of range"
+        elif kind == "finite_number":
+            problem = "not a finite number"
+        elif kind == "model_type":
+            problem = "wrong type (expected a mapping)"
+        elif kind.endswith("_type") or kind.endswith("_parsing"):
+            problem = f"wrong type ({msg[0].lower() + msg[1:]})"
+        else:
+            problem = msg.removeprefix("Value error, ")
+        allowed = allowed_text(loc[-1] if loc else "value", info)
+        if not allowed and problem == "out of range":
+            allowed = msg
+        value = "" if kind == "missing" else f"{_value_repr(err.get('input'))} "
+        lines.append(f"{path}: {value}— {problem}" + (f"; allowed: {allowed}" if allowed else ""))
+    return lines
+
+
+def validate_config(data: dict) -> RunConfig:
+    """Validate a mapping into a RunConfig; errors become one ConfigError (a line each)."""
+    try:
+        return RunConfig.model_validate(data)
+    except ValidationError as exc:
+        raise ConfigError("\n".join(format_validation_error(exc, RunConfig))) from None
+
+
+def load_config(path: str | Path, overrides: Iterable[str] = ()) -> RunConfig:
+    """Read, override (``key.path=value``) and validate a run configuration file."""
+    data = read_config_file(path)
+    apply_overrides(data, overrides)
+    return validate_config(data)

@@ -1,0 +1,150 @@
+"""Pydantic schema of a run configuration (the YAML file of ``ehdframe run``).
+
+Every model forbids unknown keys and is strict (no silent string-to-number coercion); every
+float is finite.  Each field's ``description`` ends with ``Allowed: ...``, also stored as
+``json_schema_extra["allowed"]`` for error messages and the generated ``docs/config.md``.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
+
+#: A finite float (NaN and +-inf rejected).
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNegativeFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+ParamsDict = dict[str, Any]
+
+
+def spec(default: Any, text: str, allowed: str, **constraints: Any) -> Any:
+    """``Field`` whose description states meaning/units and the allowed range."""
+    kw = {"default_factory": default} if callable(default) else {"default": default}
+    return Field(**kw, description=f"{text} Allowed: {allowed}.",
+                 json_schema_extra={"allowed": allowed}, **constraints)
+
+
+class Section(BaseModel):
+    """Base of every config block: unknown keys rejected, strict types."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, validate_default=True)
+
+
+class GeometryConfig(Section):
+    """Discretisation and initial shape of the interface."""
+
+    n: int = spec(48, "Number of meridian intervals from pole to pole (nodes = n + 1); "
+                  "dimensionless.", "integer, 4 <= n <= 1024", ge=4, le=1024)
+    initial: Literal["sphere", "spheroid"] = spec(
+        "sphere", "Initial shape (unit equivalent-volume radius).", "sphere, spheroid")
+    aspect: PositiveFloat = spec(
+        1.0, "Spheroid aspect ratio: axis along y (the field direction) over the equatorial "
+        "diameter; dimensionless; only meaningful with initial: spheroid.",
+        "aspect > 0; must be 1 with initial: sphere")
+
+    @field_validator("aspect")
+    @classmethod
+    def _aspect_needs_spheroid(cls, v: float, info: ValidationInfo) -> float:
+        if v != 1.0 and info.data.get("initial", "sphere") == "sphere":
+            raise ValueError("aspect != 1 requires initial: spheroid")
+        return v
+
+
+class FluidConfig(Section):
+    """Properties of the two fluids."""
+
+    viscosity_ratio: NonNegativeFloat = spec(
+        1.0, "Inner/outer viscosity ratio; dimensionless.", "0 <= viscosity_ratio <= 1e4",
+        le=1e4)
+    t_h: PositiveFloat = spec(1.0, "Hydrodynamic time over the charge relaxation time; "
+                              "dimensionless.", "t_h > 0")
+
+
+class FieldConfig(Section):
+    """Applied electric field and electrical properties (``field.model`` selects the model)."""
+
+    model: str = spec("none", "Name of a registered electrostatics model (e.g. none, "
+                      "perfect_dielectric, leaky_dielectric).", "a registered name")
+    ca: NonNegativeFloat = spec(0.25, "Electric capillary number; dimensionless.", "ca >= 0")
+    sigma_r: PositiveFloat = spec(1.0, "Inner/outer conductivity ratio; dimensionless.",
+                                  "sigma_r > 0")
+    eps_r: PositiveFloat = spec(1.0, "Inner/outer permittivity ratio; dimensionless.",
+                                "eps_r > 0")
+    c_m: PositiveFloat = spec(50.0, "Membrane capacitance a C_m / (eps_e eps_0); "
+                              "dimensionless.", "c_m > 0")
+    g_m: NonNegativeFloat = spec(0.0, "Membrane conductance a G_m / sigma_e; dimensionless.",
+                                 "g_m >= 0")
+    params: ParamsDict = spec(dict, "Extra parameters of the selected model, validated by its "
+                              "Params (see `ehdframe plugins`).", "keys of the model's Params")
+
+
+class MembraneConfig(Section):
+    """Elastic membrane of a capsule (``membrane.law`` selects the constitutive law)."""
+
+    law: str = spec("skalak", "Name of a registered membrane law.", "a registered name")
+    params: ParamsDict = spec(dict, "Parameters of the law, validated by its Params.",
+                              "keys of the law's Params")
+
+
+class BendingConfig(Section):
+    """Bending resistance of the interface."""
+
+    model: str = spec("none", "Name of a registered bending model.", "a registered name")
+    kappa_b: NonNegativeFloat = spec(0.0, "Bending modulus in units of the scene's stress "
+                                     "scale times a^2; dimensionless.", "kappa_b >= 0")
+
+
+class FlowConfig(Section):
+    """Stokes flow solver."""
+
+    solver: str = spec("stokes", "Name of a registered flow solver.", "a registered name")
+    params: ParamsDict = spec(dict, "Parameters of the solver, validated by its Params.",
+                              "keys of the solver's Params")
+
+
+class DynamicsConfig(Section):
+    """Time integration."""
+
+    t_end: PositiveFloat = spec(10.0, "Final time, in units of the hydrodynamic time.",
+                                "t_end > 0")
+    frozen_shape: bool = spec(False, "Hold the shape fixed; only the electric state evolves.",
+                              "true, false")
+    rtol: PositiveFloat = spec(1e-5, "Relative local error tolerance of the adaptive "
+                               "integrator; dimensionless.", "0 < rtol <= 0.1", le=0.1)
+    atol: PositiveFloat = spec(1e-8, "Absolute local error tolerance of the adaptive "
+                               "integrator.", "atol > 0")
+    dt_max: PositiveFloat | None = spec(None, "Largest time step (time units); null: no limit.",
+                                        "dt_max > 0 or null")
+    max_steps: int = spec(200000, "Maximum number of accepted time steps.", "max_steps >= 1",
+                          ge=1)
+    steady_tol: NonNegativeFloat = spec(
+        0.0, "Steady-state tolerance on the interface velocity (interpreted by the "
+        "simulation): if > 0 the run stops with status steady once the shape stops changing; "
+        "0 disables.", "steady_tol >= 0")
+
+
+class OutputConfig(Section):
+    """Where and how often results are written."""
+
+    dir: str = spec("run", "Run directory, relative to the working directory (overridden by "
+                    "`ehdframe run -o`).", "a path")
+    every: PositiveFloat = spec(1.0, "Snapshot interval, in time units.", "every > 0")
+
+
+class RunConfig(Section):
+    """A complete run configuration."""
+
+    scene: str = Field(description="Name of a registered scene (drop, capsule, vesicle). "
+                       "Allowed: a registered name; required.",
+                       json_schema_extra={"allowed": "a registered name; required"})
+    geometry: GeometryConfig = spec(GeometryConfig, "Discretisation and initial shape.",
+                                    "a mapping")
+    fluid: FluidConfig = spec(FluidConfig, "Fluid properties.", "a mapping")
+    field: FieldConfig = spec(FieldConfig, "Electric field and electrostatics model.",
+                              "a mapping")
+    membrane: MembraneConfig = spec(MembraneConfig, "Capsule membrane law.", "a mapping")
+    bending: BendingConfig = spec(BendingConfig, "Bending model.", "a mapping")
+    flow: FlowConfig = spec(FlowConfig, "Flow solver.", "a mapping")
+    dynamics: DynamicsConfig = spec(DynamicsConfig, "Time integration.", "a mapping")
+    output: OutputConfig = spec(OutputConfig, "Outputs.", "a mapping")

@@ -1,0 +1,145 @@
+"""Run outputs (the contract is documented in ``docs/outputs.md``).
+
+A run directory holds ``config.yaml`` (resolved config), ``timeseries.csv`` (one row per
+accepted step or sample), ``snapshots.npz`` (nodal fields at snapshot times) and
+``summary.json``.  Files other than the CSV are replaced atomically (tmp file + os.replace).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import uuid
+from collections.abc import Callable
+from pathlib import Path
+from typing import IO, Any
+
+import numpy as np
+import yaml
+
+STATUSES = ("completed", "steady", "breakup", "failed", "interrupted")
+SUMMARY_KEYS = ("status", "message", "t_final", "steps", "wall_s", "dd_final", "dd_max",
+                "t_dd_max", "dd_min", "t_dd_min", "volume_drift")
+SNAPSHOT_FIELDS = ("r", "y", "phi_m", "e_n_in", "e_n_out", "e_t_in", "e_t_out", "tau_n",
+                   "tau_t", "u_n", "u_t")
+TIMESERIES_COLUMNS = ("t", "dd", "volume", "area")
+
+
+def plain(value: Any) -> Any:
+    """JSON/YAML-safe copy: numpy -> Python, tuples -> lists, non-finite floats -> None."""
+    if isinstance(value, dict):
+        return {str(k): plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return [plain(v) for v in value]
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def atomic_write(path: Path, write: Callable[[IO[bytes]], None]) -> None:
+    """Write through a temporary file in the same directory, then os.replace it onto path."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.tmp")
+    try:
+        with open(tmp, "xb") as f:
+            write(f)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+class RunWriter:
+    """Writes the output files of one run into ``outdir`` (created if needed)."""
+
+    def __init__(self, outdir: str | Path):
+        self.outdir = Path(outdir)
+        self.outdir.mkdir(parents=True, exist_ok=True)
+        self._csv: IO[str] | None = None
+        self._columns: tuple[str, ...] = ()
+        self._snapshots: list[dict[str, np.ndarray]] = []
+
+    def write_config(self, resolved: dict) -> None:
+        """``config.yaml``: the resolved configuration (loadable again by ``ehdframe run``)."""
+        text = yaml.safe_dump(plain(resolved), sort_keys=False)
+        atomic_write(self.outdir / "config.yaml", lambda f: f.write(text.encode()))
+
+    def append_row(self, row: dict) -> None:
+        """Append one line to ``timeseries.csv``; the first row's keys are the header."""
+        if self._csv is None:
+            self._columns = tuple(row)
+            self._csv = open(self.outdir / "timeseries.csv", "w", newline="", encoding="utf-8")
+            self._csv.write(",".join(self._columns) + "\n")
+        if tuple(row) != self._columns and set(row) != set(self._columns):
+            raise ValueError(f"timeseries row keys {sorted(row)} differ from the header "
+                             f"{list(self._columns)}")
+        csv.writer(self._csv, lineterminator="\n").writerow(
+            [_cell(row[k]) for k in self._columns])
+        self._csv.flush()
+
+    def add_snapshot(self, fields: dict[str, Any]) -> None:
+        """Add a snapshot (``t`` plus nodal (N+1,) arrays) and rewrite ``snapshots.npz``."""
+        if "t" not in fields:
+            raise ValueError("snapshot needs a time 't'")
+        snap = {k: np.array(v, dtype=float) for k, v in fields.items()}
+        if self._snapshots:
+            first = self._snapshots[0]
+            if set(snap) != set(first):
+                raise ValueError(f"snapshot keys {sorted(snap)} differ from the first "
+                                 f"snapshot's {sorted(first)}")
+            bad = [k for k in snap if snap[k].shape != first[k].shape]
+            if bad:
+                raise ValueError(f"snapshot fields {bad} changed shape")
+        self._snapshots.append(snap)
+        arrays = {k: np.stack([s[k] for s in self._snapshots]) for k in snap}
+        atomic_write(self.outdir / "snapshots.npz", lambda f: np.savez(f, **arrays))
+
+    def write_summary(self, summary: dict) -> None:
+        """``summary.json``: contract keys (missing ones null), extra keys kept, NaN -> null."""
+        status = summary.get("status")
+        if status not in STATUSES:
+            raise ValueError(f"summary status {status!r} is not one of {', '.join(STATUSES)}")
+        data = {k: summary.get(k) for k in SUMMARY_KEYS} | dict(summary)
+        text = json.dumps(plain(data), indent=2, allow_nan=False) + "\n"
+        atomic_write(self.outdir / "summary.json", lambda f: f.write(text.encode()))
+
+    def flush(self) -> None:
+        if self._csv is not None:
+            self._csv.flush()
+
+    def close(self) -> None:
+        if self._csv is not None:
+            self._csv.close()
+            self._csv = None
+
+    def __enter__(self) -> RunWriter:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _cell(value: Any) -> Any:
+    if isinstance(value, np.generic):
+        value = value.item()
+    return repr(value) if isinstance(value, float) else value
+
+
+def read_timeseries(path: str | Path) -> dict[str, np.ndarray]:
+    """Columns of a ``timeseries.csv`` (a run directory or the file) as float arrays."""
+    path = Path(path)
+    path = path / "timeseries.csv" if path.is_dir() else path
+    data = np.genfromtxt(path, delimiter=",", names=True, dtype=float, ndmin=1)
+    return {name: np.atleast_1d(data[name]) for name in data.dtype.names}
+
+
+def read_snapshots(path: str | Path) -> dict[str, np.ndarray]:
+    """Arrays of a ``snapshots.npz`` (a run directory or the file)."""
+    path = Path(path)
+    path = path / "snapshots.npz" if path.is_dir() else path
+    with np.load(path) as npz:
+        return {k: npz[k] for k in npz.files}
