@@ -123,6 +123,12 @@ def fake_registry():
 
 
 @pytest.fixture
+def make_registry():
+    """``make_registry(*plugin_objects, with_law=True)``: the fakes plus the given plugins."""
+    return lambda *extra, with_law=True: registry_of(FakePlugin(with_law), *extra)
+
+
+@pytest.fixture
 def fake_registry_no_law():
     return registry_of(FakePlugin(with_law=False))
 

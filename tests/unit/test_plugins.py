@@ -121,3 +121,29 @@ def test_hooks_md_example_plugin_registers():
     h = 1e-6
     dw = (law.energy(1.2 + h, 0.95) - law.energy(1.2 - h, 0.95)) / (2 * h)
     assert abs(t_s - dw / 0.95) < 1e-6
+
+
+def test_existing_builtins_resolve_through_config(make_registry):
+    """Built-in modules already written are registered and resolved like any plugin."""
+    from ehdframe.config import ConfigError, resolve, validate_config
+
+    modules = []
+    for name in plugins.DEFAULT_PLUGINS:
+        try:
+            modules.append(importlib.import_module(name))
+        except ModuleNotFoundError:
+            continue
+    real, fake = registry_with(*modules), make_registry(with_law=False)
+    reg = plugins.Registry({k: fake.classes[k] | real.classes[k] for k in plugins.KINDS})
+    laws = reg.names("membrane_law")
+    if "skalak" not in laws:
+        pytest.skip("built-in membrane laws not written yet")
+    for law in laws:
+        comps, resolved = resolve(validate_config({"scene": "capsule",
+                                                   "membrane": {"law": law}}), reg)
+        assert comps.membrane.name == law
+        assert set(resolved["membrane"]["params"]) == set(reg.get("membrane_law", law)
+                                                         .Params.model_fields)
+    with pytest.raises(ConfigError, match=r"membrane.params.C: -1 — out of range; allowed: "
+                                          r"C > 0"):
+        resolve(validate_config({"scene": "capsule", "membrane": {"params": {"C": -1}}}), reg)
