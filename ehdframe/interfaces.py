@@ -114,7 +114,25 @@ class FlowSolver(Plugin):
 
 
 class Scene(Plugin):
-    """Kind of interface (drop, capsule, vesicle): its restoring force and its kinematics."""
+    """Kind of interface (drop, capsule, vesicle): its restoring force and its kinematics.
+
+    The simulation calls :meth:`bind` once with the other components and the reference
+    (initial) geometry, then :meth:`interface_traction` and :meth:`node_velocity` per step.
+    """
 
     #: True when nodes are material points (capsules): no tangential redistribution
     material_nodes: ClassVar[bool] = False
+
+    def bind(self, membrane: MembraneLaw | None, bending: BendingModel,
+             reference: Geometry) -> None:
+        self.membrane, self.bending, self.reference = membrane, bending, reference
+
+    @abstractmethod
+    def interface_traction(self, geometry: Geometry) -> tuple[np.ndarray, np.ndarray, dict]:
+        """Restoring traction (f_n, f_t) of the interface on the fluids, and named nodal
+        diagnostics (e.g. membrane tensions) for the outputs."""
+
+    def node_velocity(self, geometry: Geometry, u_y: np.ndarray,
+                      u_r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Velocity of the nodes given the fluid velocity at them (material nodes: equal)."""
+        return u_y, u_r

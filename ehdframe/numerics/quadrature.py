@@ -21,7 +21,7 @@ import numpy as np
 from ehdframe.numerics.spectral import SpectralMeridian
 
 
-def tanh_sinh(levels: int, u_max: float = 2.95) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def tanh_sinh(levels: int, u_max: float = 3.2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Tanh-sinh rule on [0, 1]: points x, weights w, and 1 - x (free of cancellation).
 
     ``levels`` points on each side of the centre: 2 * levels + 1 in all.
@@ -41,9 +41,13 @@ class TargetQuadrature:
     interpolation matrices from nodal values to those points for even and odd fields."""
 
     spectral: SpectralMeridian
-    levels: int = 24
+    #: tanh-sinh points per half-interval side; None: max(24, 5 N / 4), enough to integrate the
+    #: highest resolved mode (frequency N) of the density to ~1e-12
+    levels: int | None = None
 
     def __post_init__(self):
+        if self.levels is None:
+            self.levels = max(24, (5 * self.spectral.n) // 4)
         alpha = self.spectral.alpha
         x, w, one_minus = tanh_sinh(self.levels)
         lo = alpha.copy()

@@ -1,0 +1,42 @@
+"""Parameters shared by the electrostatics models, and the packing of their results."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import numpy as np
+from pydantic import Field
+
+from ehdframe.interfaces import ElectricResult
+from ehdframe.numerics.laplace import SurfaceField, maxwell_traction
+
+ElectricCapillary = Annotated[float, Field(
+    0.25, ge=0.0, le=1e4, allow_inf_nan=False,
+    description="Electric capillary number Ca = a eps_e eps0 E0^2 / (restoring modulus: gamma "
+                "for drops, E_s for capsules); dimensionless, 0 <= Ca <= 1e4.")]
+ConductivityRatio = Annotated[float, Field(
+    1.0, gt=0.0, le=1e6, allow_inf_nan=False,
+    description="Conductivity ratio sigma_r = sigma_i / sigma_e (inner over outer); "
+                "dimensionless, 0 < sigma_r <= 1e6.")]
+PermittivityRatio = Annotated[float, Field(
+    1.0, gt=0.0, le=1e6, allow_inf_nan=False,
+    description="Permittivity ratio eps_r = eps_i / eps_e (inner over outer); "
+                "dimensionless, 0 < eps_r <= 1e6.")]
+MembraneCapacitance = Annotated[float, Field(
+    50.0, gt=0.0, le=1e8, allow_inf_nan=False,
+    description="Membrane capacitance C_m = a C_m~ / (eps_e eps0); dimensionless, "
+                "0 < C_m <= 1e8.")]
+MembraneConductance = Annotated[float, Field(
+    0.0, ge=0.0, le=1e8, allow_inf_nan=False,
+    description="Membrane conductance G_m = a G_m~ / sigma_e; dimensionless, 0 <= G_m <= 1e8.")]
+
+
+def pack_result(field: SurfaceField, ca: float, eps_r: float, phi_m: np.ndarray | None,
+                dstate_dt: np.ndarray, **extra) -> ElectricResult:
+    """ElectricResult with the Maxwell traction of ``field``."""
+    tau_n, tau_t = maxwell_traction(field, ca, eps_r)
+    if phi_m is None:
+        phi_m = np.zeros_like(field.phi_in)
+    return ElectricResult(phi_m=phi_m, e_n_in=field.e_n_in, e_n_out=field.e_n_out,
+                          e_t_in=field.e_t_in, e_t_out=field.e_t_out, tau_n=tau_n, tau_t=tau_t,
+                          dstate_dt=dstate_dt, extra=extra)

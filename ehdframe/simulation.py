@@ -1,0 +1,118 @@
+"""A simulation assembled from a validated config: state packing, right-hand side, time loop.
+
+State vector: y at the N + 1 nodes, r at the N - 1 interior nodes (r = 0 at the poles), then
+the electrostatics model's k nodal state fields.  One right-hand-side evaluation:
+geometry -> boundary operators (shared elliptic integrals) -> electric fields and Maxwell
+traction -> interface traction -> Stokes velocity -> node velocity / t_H.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ehdframe.errors import NumericalFailure
+from ehdframe.numerics.geometry import Geometry, initial_shape
+from ehdframe.numerics.operators import BoundaryOperators
+from ehdframe.numerics.quadrature import TargetQuadrature
+from ehdframe.numerics.spectral import SpectralMeridian
+
+
+@dataclass
+class Evaluation:
+    """Everything computed in one right-hand-side evaluation."""
+
+    geometry: Geometry
+    rate: np.ndarray
+    fields: dict
+
+
+class Simulation:
+    """Right-hand side and diagnostics of one scene; ``components`` from config.resolve."""
+
+    def __init__(self, cfg, components):
+        self.cfg, self.components = cfg, components
+        n = cfg.geometry.n
+        self.spectral = SpectralMeridian(n)
+        self.quadrature = TargetQuadrature(self.spectral)
+        self.reference = initial_shape(self.spectral, cfg.geometry.initial, cfg.geometry.aspect)
+        self.t_h = cfg.fluid.t_h
+        self.frozen = cfg.dynamics.frozen_shape
+        c = components
+        c.scene.bind(c.membrane, c.bending, self.reference)
+        self.n_states = len(c.electrostatics.state_names)
+
+    # -- state ---------------------------------------------------------------------------------
+    def initial_state(self) -> np.ndarray:
+        g = self.reference
+        return self.pack(g.y, g.r, self.components.electrostatics.initial_state(g))
+
+    def pack(self, y, r, electric) -> np.ndarray:
+        return np.concatenate([y, r[1:-1], np.asarray(electric).ravel()])
+
+    def unpack(self, state: np.ndarray) -> tuple[Geometry, np.ndarray]:
+        n1 = self.spectral.n + 1
+        r = np.zeros(n1)
+        r[1:-1] = state[n1:2 * n1 - 2]
+        electric = state[2 * n1 - 2:].reshape(self.n_states, n1)
+        return Geometry(self.spectral, state[:n1], r), electric
+
+    # -- right-hand side ------------------------------------------------------------------------
+    def evaluate(self, state: np.ndarray, need_velocity: bool | None = None) -> Evaluation:
+        """Rate of change of the state and the surface fields (snapshot contents)."""
+        c = self.components
+        geometry, electric = self.unpack(state)
+        operators = BoundaryOperators(geometry, self.quadrature)
+        zero = np.zeros(geometry.n + 1)
+        es = c.electrostatics.evaluate(geometry, operators, electric)
+        fields = {"phi_m": es.phi_m, "e_n_in": es.e_n_in, "e_n_out": es.e_n_out,
+                  "e_t_in": es.e_t_in, "e_t_out": es.e_t_out, "tau_n": es.tau_n,
+                  "tau_t": es.tau_t, **es.extra}
+        move = not self.frozen if need_velocity is None else need_velocity
+        shape_rate = np.zeros(2 * geometry.n)
+        u_n = u_t = zero
+        if move:
+            f_n, f_t, extra = c.scene.interface_traction(geometry)
+            fields.update(extra)
+            u_y, u_r = c.flow.velocity(geometry, operators, f_n + es.tau_n, f_t + es.tau_t)
+            u_n = u_y * geometry.n_y + u_r * geometry.n_r
+            u_t = u_y * geometry.t_y + u_r * geometry.t_r
+            if not self.frozen:
+                v_y, v_r = c.scene.node_velocity(geometry, u_y, u_r)
+                shape_rate = np.concatenate([v_y, v_r[1:-1]]) / self.t_h
+        fields.update(u_n=u_n / self.t_h, u_t=u_t / self.t_h, r=geometry.r, y=geometry.y)
+        rate = np.concatenate([shape_rate, es.dstate_dt.ravel()])
+        return Evaluation(geometry, rate, fields)
+
+    def rhs(self, t: float, state: np.ndarray) -> np.ndarray:
+        return self.evaluate(state).rate
+
+    # -- failure detection ----------------------------------------------------------------------
+    def check(self, t: float, state: np.ndarray, rate: np.ndarray) -> None:
+        """Raise NumericalFailure on NaN, collapsing nodes, pinch-off or runaway velocity."""
+        if not (np.all(np.isfinite(state)) and np.all(np.isfinite(rate))):
+            raise NumericalFailure(f"non-finite state or velocity at t = {t:.6g}", "failed")
+        if self.frozen:
+            return
+        geometry, _ = self.unpack(state)
+        if np.any(geometry.r[1:-1] <= 0.0):
+            raise NumericalFailure(f"meridian crossed the axis (self-intersection) at t = {t:.6g}",
+                                   "breakup")
+        if geometry.metric.min() < 0.02 * geometry.metric.mean():
+            raise NumericalFailure(f"nodes collapsed (|x'| min/mean < 0.02) at t = {t:.6g}",
+                                   "breakup")
+        if geometry.min_neck_radius < 0.02:
+            raise NumericalFailure(f"neck pinched (r_min = {geometry.min_neck_radius:.3g}) at "
+                                   f"t = {t:.6g}", "breakup")
+        speed = np.abs(rate[: 2 * geometry.n]).max() * self.t_h
+        if speed > 1e3:
+            raise NumericalFailure(f"runaway interface velocity ({speed:.3g}) at t = {t:.6g}",
+                                   "breakup")
+
+
+def run_simulation(cfg, components, resolved: dict, outdir, quiet: bool = False) -> dict:
+    """Run a config to t_end (or steady state / failure) writing the run directory."""
+    from ehdframe.runner import Runner
+
+    return Runner(Simulation(cfg, components), cfg, resolved, outdir, quiet=quiet).run()
