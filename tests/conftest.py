@@ -14,7 +14,12 @@ import ehdframe  # noqa: E402
 from ehdframe import hookspecs, interfaces as itf, plugins  # noqa: E402
 
 
-class FakeDrop(itf.Scene):
+class FakeScene(itf.Scene):
+    def interface_traction(self, geometry):
+        raise NotImplementedError
+
+
+class FakeDrop(FakeScene):
     name = "drop"
     description = "fake drop"
 
@@ -22,7 +27,7 @@ class FakeDrop(itf.Scene):
         viscosity_ratio: float = Field(1.0, ge=0, description="inner/outer viscosity")
 
 
-class FakeCapsule(itf.Scene):
+class FakeCapsule(FakeScene):
     name = "capsule"
     material_nodes = True
 
