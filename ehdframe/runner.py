@@ -1,5 +1,6 @@
-"""The time loop: adaptive steps, snapshots at exact output times, failure and interrupt
-handling.  Every result written so far is kept whatever ends the run."""
+"""The time loop: scipy.integrate step by step, snapshots at exact output times (dense
+output), failure and interrupt handling.  Every result written so far is kept whatever ends
+the run: the time series is flushed per step and snapshots are rewritten atomically."""
 
 from __future__ import annotations
 
@@ -9,9 +10,9 @@ import sys
 import time
 
 import numpy as np
+from scipy import integrate
 
 from ehdframe.errors import NumericalFailure
-from ehdframe.integrators import BogackiShampine
 from ehdframe.io.writer import RunWriter
 
 log = logging.getLogger("ehdframe")
@@ -25,64 +26,69 @@ class Runner:
         self.writer = RunWriter(outdir)
         self.writer.write_config(resolved)
         self.stats = {"dd_max": -np.inf, "t_dd_max": 0.0, "dd_min": np.inf, "t_dd_min": 0.0}
+        self.evaluations = 0
 
-    def _record(self, t, evaluation, snapshot: bool):
-        g = evaluation.geometry
-        dd = g.deformation
+    def _rhs(self, t, state):
+        self.evaluations += 1
+        return self.sim.rhs(t, state)
+
+    def _record(self, t, state, snapshot: bool) -> None:
+        if snapshot:
+            ev = self.sim.evaluate(state, need_velocity=True)
+            geometry = ev.geometry
+            self.writer.add_snapshot({"t": t, **ev.fields})
+        else:
+            geometry, _ = self.sim.unpack(state)
+        dd = geometry.deformation
         if dd > self.stats["dd_max"]:
             self.stats.update(dd_max=dd, t_dd_max=t)
         if dd < self.stats["dd_min"]:
             self.stats.update(dd_min=dd, t_dd_min=t)
-        self.writer.append_row({"t": t, "dd": dd, "volume": g.volume, "area": g.area,
-                                "centroid_y": g.centroid_y})
-        if snapshot:
-            self.writer.add_snapshot({"t": t, **evaluation.fields})
-        return dd
+        self.writer.append_row({"t": t, "dd": dd, "volume": geometry.volume,
+                                "area": geometry.area, "centroid_y": geometry.centroid_y})
+
+    def _make_solver(self, state):
+        dyn = self.cfg.dynamics
+        method = getattr(integrate, dyn.method)
+        first = min(1e-2 * self.sim.t_h, self.cfg.output.every, dyn.t_end)
+        return method(self._rhs, 0.0, state, dyn.t_end, rtol=dyn.rtol, atol=dyn.atol,
+                      max_step=dyn.dt_max or np.inf, first_step=first)
 
     def run(self) -> dict:
-        sim, dyn = self.sim, self.cfg.dynamics
-        every = self.cfg.output.every
-        stepper = BogackiShampine(sim.rhs, dyn.rtol, dyn.atol)
+        sim, dyn, every = self.sim, self.cfg.dynamics, self.cfg.output.every
         wall0 = time.perf_counter()
         t, state, steps = 0.0, sim.initial_state(), 0
         status, message = "completed", f"reached t_end = {dyn.t_end:g}"
-        volume0 = sim.reference.volume
         previous = signal.signal(signal.SIGTERM, _raise_interrupt)
         try:
-            ev = sim.evaluate(state, need_velocity=True)
-            dd = self._record(t, ev, snapshot=True)
-            rate = ev.rate if not sim.frozen else sim.evaluate(state).rate
-            dt = min(1e-2 * sim.t_h, every, dyn.dt_max or np.inf)
-            next_out = every
-            while t < dyn.t_end * (1 - 1e-12):
+            self._record(0.0, state, snapshot=True)
+            outputs = list(np.arange(every, dyn.t_end, every)) + [dyn.t_end]
+            solver = self._make_solver(state)
+            while solver.status == "running":
                 if steps >= dyn.max_steps:
                     status, message = "failed", f"max_steps = {dyn.max_steps} reached at t = {t:.6g}"
                     break
-                target = min(next_out, dyn.t_end)
-                h = min(dt, target - t, dyn.dt_max or np.inf)
-                if h < 1e-12 * max(1.0, t):
-                    raise NumericalFailure(f"step size underflow at t = {t:.6g}", "failed")
-                result = stepper.step(t, state, rate, h)
-                dt = stepper.next_dt(h, result.error)
-                if result.error > 1.0:
-                    continue
-                t, state, rate, steps = t + h, result.y, result.rate, steps + 1
+                t_old, y_old = solver.t, solver.y.copy()
+                message_step = solver.step()
+                if solver.status == "failed":
+                    raise NumericalFailure(f"integrator failed at t = {solver.t:.6g}: "
+                                           f"{message_step}", "failed")
+                steps += 1
+                t, state = solver.t, solver.y
+                rate = (state - y_old) / max(t - t_old, 1e-300)
                 sim.check(t, state, rate)
-                at_output = t >= target * (1 - 1e-12)
-                if at_output:
-                    t = target
-                    next_out = min(next_out + every, dyn.t_end) if t >= next_out * (1 - 1e-12) else next_out
-                ev = sim.evaluate(state, need_velocity=True) if at_output else None
-                if ev is None:
-                    g, _ = sim.unpack(state)
-                    dd = self._record_light(t, g)
-                else:
-                    dd = self._record(t, ev, snapshot=True)
-                self._progress(t, h, steps, wall0)
+                dense = None
+                while outputs and outputs[0] <= t * (1 + 1e-12):
+                    t_out = outputs.pop(0)
+                    dense = dense or solver.dense_output()
+                    self._record(t_out, state if t_out == t else dense(t_out), snapshot=True)
+                if dense is None:
+                    self._record(t, state, snapshot=False)
+                self._progress(t, t - t_old, steps, wall0)
                 if dyn.steady_tol > 0 and np.abs(rate).max() < dyn.steady_tol:
-                    status, message = "steady", f"steady state (max rate < {dyn.steady_tol:g}) at t = {t:.6g}"
-                    if not at_output:
-                        self._record(t, sim.evaluate(state, need_velocity=True), snapshot=True)
+                    status = "steady"
+                    message = f"steady state (max rate < {dyn.steady_tol:g}) at t = {t:.6g}"
+                    self._record(t, state, snapshot=True)
                     break
         except NumericalFailure as exc:
             status, message = exc.status, str(exc)
@@ -90,26 +96,24 @@ class Runner:
             status, message = "interrupted", f"interrupted at t = {t:.6g}"
         finally:
             signal.signal(signal.SIGTERM, previous)
-        g, _ = sim.unpack(state)
+        return self._finish(status, message, t, state, steps, wall0)
+
+    def _finish(self, status, message, t, state, steps, wall0) -> dict:
+        geometry, _ = self.sim.unpack(state)
+        volume0 = self.sim.reference.volume
         summary = {"status": status, "message": message, "t_final": t, "steps": steps,
-                   "wall_s": time.perf_counter() - wall0, "dd_final": g.deformation,
-                   **self.stats, "volume_drift": (g.volume - volume0) / volume0,
-                   "rhs_evaluations": stepper.evaluations}
+                   "wall_s": time.perf_counter() - wall0, "dd_final": geometry.deformation,
+                   **self.stats, "volume_drift": (geometry.volume - volume0) / volume0,
+                   "rhs_evaluations": self.evaluations}
         self.writer.write_summary(summary)
         self.writer.close()
         if not self.quiet:
-            print(f"\n{status}: {message}; {steps} steps, {summary['wall_s']:.2f} s", file=sys.stderr)
+            print(f"\n{status}: {message}; {steps} steps, {summary['wall_s']:.2f} s",
+                  file=sys.stderr)
         return summary
 
-    def _record_light(self, t, geometry):
-        class _Ev:  # timeseries only, no field evaluation
-            pass
-        ev = _Ev()
-        ev.geometry = geometry
-        return self._record(t, ev, snapshot=False)
-
     def _progress(self, t, h, steps, wall0):
-        if self.quiet or steps % 50:
+        if self.quiet or steps % 20:
             return
         t_end = self.cfg.dynamics.t_end
         wall = time.perf_counter() - wall0

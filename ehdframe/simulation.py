@@ -42,6 +42,10 @@ class Simulation:
         c = components
         c.scene.bind(c.membrane, c.bending, self.reference)
         self.n_states = len(c.electrostatics.state_names)
+        # the node velocity is spectrally filtered (top modes only) against the sawtooth
+        # instability of compressed material meridians
+        self.filter_even = self.spectral.filter_matrix("even")
+        self.filter_odd = self.spectral.filter_matrix("odd")
 
     # -- state ---------------------------------------------------------------------------------
     def initial_state(self) -> np.ndarray:
@@ -80,6 +84,7 @@ class Simulation:
             u_t = u_y * geometry.t_y + u_r * geometry.t_r
             if not self.frozen:
                 v_y, v_r = c.scene.node_velocity(geometry, u_y, u_r)
+                v_y, v_r = self.filter_even @ v_y, self.filter_odd @ v_r
                 shape_rate = np.concatenate([v_y, v_r[1:-1]]) / self.t_h
         fields.update(u_n=u_n / self.t_h, u_t=u_t / self.t_h, r=geometry.r, y=geometry.y)
         rate = np.concatenate([shape_rate, es.dstate_dt.ravel()])

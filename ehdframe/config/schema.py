@@ -106,8 +106,13 @@ class FlowConfig(Section):
 class DynamicsConfig(Section):
     """Time integration."""
 
-    t_end: PositiveFloat = spec(10.0, "Final time, in units of the hydrodynamic time.",
-                                "t_end > 0")
+    t_end: PositiveFloat = spec(10.0, "Final time, in units of the outer charge relaxation "
+                                "time t_e = eps_e eps0 / sigma_e (the kinematics are "
+                                "dx/dt = u / t_H).", "t_end > 0")
+    method: Literal["RK23", "RK45", "DOP853", "BDF", "Radau", "LSODA"] = spec(
+        "BDF", "Time integrator (scipy.integrate): explicit RK23/RK45/DOP853, or implicit BDF/"
+        "Radau/LSODA with a finite-difference Jacobian (stiff capsules, long runs).",
+        "RK23, RK45, DOP853, BDF, Radau, LSODA")
     frozen_shape: bool = spec(False, "Hold the shape fixed; only the electric state evolves.",
                               "true, false")
     rtol: PositiveFloat = spec(1e-5, "Relative local error tolerance of the adaptive "

@@ -123,3 +123,29 @@ class SpectralMeridian:
         coeff = np.cos(np.outer(k, j) * np.pi / n) * weights  # (n-1, n+1)
         sines = np.sin(np.outer(j, k) * np.pi / n) / k        # (n+1, n-1)
         return sines @ coeff
+
+    def filter_matrix(self, parity: str, order: int = 16, strength: float = 36.0) -> np.ndarray:
+        """Exponential spectral filter sigma_k = exp(-strength (k/N)^order) on the cosine (even)
+        or sine (odd) coefficients (Hou & Li 2007; Gottlieb & Hesthaven 2001).  It damps the
+        highest resolved modes, where aliasing feeds the sawtooth instability of material
+        meridians under compression, and leaves the smooth part untouched (defaults:
+        sigma = 1 - 8e-9 at k = N/4, 0.9995 at N/2, 0.70 at 3N/4, 0.014 at 7N/8)."""
+        key = (parity, order, strength)
+        cache = self.__dict__.setdefault("_filters", {})
+        if key not in cache:
+            n = self.n
+            j = np.arange(n + 1)
+            if parity == "even":
+                k = np.arange(n + 1)
+                basis = np.cos(np.outer(j, k) * np.pi / n)
+            else:
+                k = np.arange(1, n)
+                basis = np.sin(np.outer(j[1:-1], k) * np.pi / n)
+            sigma = np.exp(-strength * (k / n) ** order)
+            mat = basis @ np.diag(sigma) @ np.linalg.inv(basis)
+            if parity == "odd":
+                full = np.zeros((n + 1, n + 1))
+                full[1:-1, 1:-1] = mat
+                mat = full
+            cache[key] = mat
+        return cache[key]

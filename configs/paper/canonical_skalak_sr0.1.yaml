@@ -1,0 +1,10 @@
+# The seed paper's canonical capsule case (Das & Thaokar, Fig. 3/4): Skalak membrane (C = 1),
+# Ca = 0.25, sigma_r = 0.1, eps_r = 1, C_m = 50, G_m = 0, kappa_b = 0.001, t_H = 1, to t = 3000.
+scene: capsule
+geometry: {n: 32}
+fluid: {viscosity_ratio: 1.0, t_h: 1.0}
+field: {model: capacitor, ca: 0.25, sigma_r: 0.1, eps_r: 1.0, c_m: 50.0, g_m: 0.0}
+membrane: {law: skalak, params: {C: 1.0}}
+bending: {model: helfrich, kappa_b: 0.001}
+dynamics: {t_end: 3000.0, method: BDF, rtol: 1.0e-6, atol: 1.0e-9}
+output: {dir: runs/canonical_skalak_sr0.1, every: 25.0}

@@ -1,0 +1,59 @@
+"""Capacitor membrane model, BEM-CM (Das & Thaokar; DeBruin & Krassowska 1999).
+
+State: transmembrane potential phi_m = phi_i - phi_e and free charge q = E_n,e - eps_r E_n,i.
+Current continuity sigma_r E_n,i + eps_r dE_n,i/dt = E_n,e + dE_n,e/dt = C_m dphi_m/dt + G_m phi_m
+gives, with the difference of its two sides, dq/dt = sigma_r E_n,i - E_n,e; and since at fixed
+shape E_n,e = -(A phi_m + B q + c) is linear in the state,
+    (C_m I + A) dphi_m/dt = E_n,e - B dq/dt - G_m phi_m.
+d/dt is taken at the material points and the linear maps A, B at the current shape (the
+shape's own rate of change is left out of dE_n/dt, as in the paper).  Initial condition:
+uncharged membrane, phi_m = 0, q = 0 (with eps_r = 1, E_n,i = E_n,e = cos theta).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ehdframe import hookimpl
+from ehdframe.interfaces import ElectrostaticsModel, Params
+from ehdframe.models.electrostatics._common import (ConductivityRatio, ElectricCapillary,
+                                                    MembraneCapacitance, MembraneConductance,
+                                                    PermittivityRatio, pack_result)
+from ehdframe.numerics.laplace import TransmissionSolver
+
+
+class CapacitorParams(Params):
+    ca: ElectricCapillary
+    sigma_r: ConductivityRatio
+    eps_r: PermittivityRatio
+    c_m: MembraneCapacitance
+    g_m: MembraneConductance
+
+
+class Capacitor(ElectrostaticsModel):
+    """Capacitive membrane with the fluids' displacement currents (BEM-CM)."""
+
+    name = "capacitor"
+    description = "Capacitor membrane model with fluid displacement currents (BEM-CM)."
+    Params = CapacitorParams
+    state_names = ("phi_m", "charge")
+
+    def initial_state(self, geometry) -> np.ndarray:
+        return np.zeros((2, geometry.n + 1))
+
+    def evaluate(self, geometry, operators, state):
+        p = self.params
+        phi_m, charge = state
+        solver = TransmissionSolver(operators, p.eps_r)
+        field = solver.fields(phi_m=phi_m, flux_jump=charge)
+        dq = p.sigma_r * field.e_n_in - field.e_n_out
+        a_mat = solver.response_matrix("phi_m")
+        b_mat = solver.response_matrix("flux")
+        lhs = p.c_m * np.eye(len(phi_m)) + a_mat
+        dphi = np.linalg.solve(lhs, field.e_n_out - b_mat @ dq - p.g_m * phi_m)
+        return pack_result(field, p.ca, p.eps_r, phi_m, np.stack([dphi, dq]), charge=charge)
+
+
+@hookimpl
+def ehdframe_register_electrostatics():
+    return [Capacitor]

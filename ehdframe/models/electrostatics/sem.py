@@ -1,0 +1,50 @@
+"""Simplified electrostatic model, SEM (Das & Thaokar appendix; Schwan 1957; Grosse & Schwan
+1992): the fluids' displacement currents are dropped,
+    sigma_r E_n,i = E_n,e = C_m dphi_m/dt + G_m phi_m.
+At fixed phi_m the field follows from the transmission problem with conduction-current
+continuity; on a sphere phi_m = (3/2)(1 - exp(-t/t_cap)) cos theta, t_cap = C_m (1/2 + 1/sigma_r)
+for G_m = 0.  Initial condition phi_m = 0.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ehdframe import hookimpl
+from ehdframe.interfaces import ElectrostaticsModel, Params
+from ehdframe.models.electrostatics._common import (ConductivityRatio, ElectricCapillary,
+                                                    MembraneCapacitance, MembraneConductance,
+                                                    PermittivityRatio, pack_result)
+from ehdframe.numerics.laplace import TransmissionSolver
+
+
+class SemParams(Params):
+    ca: ElectricCapillary
+    sigma_r: ConductivityRatio
+    eps_r: PermittivityRatio
+    c_m: MembraneCapacitance
+    g_m: MembraneConductance
+
+
+class Sem(ElectrostaticsModel):
+    """Capacitive membrane without the fluids' displacement currents."""
+
+    name = "sem"
+    description = "Simplified electrostatic model: capacitor membrane, no fluid displacement currents."
+    Params = SemParams
+    state_names = ("phi_m",)
+
+    def initial_state(self, geometry) -> np.ndarray:
+        return np.zeros((1, geometry.n + 1))
+
+    def evaluate(self, geometry, operators, state):
+        p = self.params
+        phi_m = state[0]
+        field = TransmissionSolver(operators, p.sigma_r).fields(phi_m=phi_m)
+        dphi = (field.e_n_out - p.g_m * phi_m) / p.c_m
+        return pack_result(field, p.ca, p.eps_r, phi_m, dphi[None, :])
+
+
+@hookimpl
+def ehdframe_register_electrostatics():
+    return [Sem]
