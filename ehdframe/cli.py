@@ -1,4 +1,4 @@
-"""Command line: ``ehdframe run | validate | plugins``.
+"""Command line: ``ehdframe run | validate | plugins | plot``.
 
 Exit codes: 0 run completed or steady (or command succeeded); 1 run ended in breakup, failure
 or interruption; 2 user error (bad config, unknown plugin, unreadable file, bad usage);
@@ -103,6 +103,17 @@ def cmd_plugins(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_plot(args: argparse.Namespace) -> int:
+    from ehdframe.visuals.figures import KINDS, plot_run  # lazy: matplotlib
+
+    if args.kind not in KINDS:
+        _err(f"--kind: {args.kind!r} is not one of {', '.join(KINDS)}")
+        return 2
+    path = plot_run(args.run, args.kind, args.output)
+    print(path)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="ehdframe", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=ehdframe.__version__)
@@ -121,6 +132,13 @@ def build_parser() -> argparse.ArgumentParser:
     val.set_defaults(func=cmd_validate)
     plug = sub.add_parser("plugins", help="list registered implementations and parameters")
     plug.set_defaults(func=cmd_plugins)
+    plot = sub.add_parser("plot", help="draw a figure of a run directory")
+    plot.add_argument("run", help="run directory (written by ehdframe run)")
+    plot.add_argument("--kind", default="dd", metavar="KIND",
+                      help="dd (default), shapes, tensions or fields")
+    plot.add_argument("-o", "--output", help="output file (.png, .pdf or .svg; default "
+                      "RUN/KIND.png)")
+    plot.set_defaults(func=cmd_plot)
     return parser
 
 

@@ -140,9 +140,13 @@ def _wrap(text: str, width: int = 90) -> str:
 
 
 def _save(fig: Any, out: Path) -> Path:
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=150, bbox_inches="tight")
-    _pyplot().close(fig)
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(out, dpi=150, bbox_inches="tight")
+    except OSError as exc:
+        raise PlotError(f"cannot write {str(out)!r}: {exc.strerror or exc}") from exc
+    finally:
+        _pyplot().close(fig)
     return out
 
 
