@@ -15,6 +15,7 @@ import numpy as np
 from ehdframe.numerics.geometry import Geometry
 from ehdframe.numerics.quadrature import TargetQuadrature
 from ehdframe.numerics.ring_kernels import RingPairs
+from ehdframe.numerics.stresslet import ring_stresslet
 
 
 #: quadrature points closer than this (in alpha) to their target get y - y0, r - r0 from a
@@ -89,3 +90,15 @@ class BoundaryOperators:
         m_yy, m_yr, m_ry, m_rr = self.pairs.stokeslet
         return np.block([[self._assemble(m_yy, "even"), self._assemble(m_yr, "odd")],
                          [self._assemble(m_ry, "even"), self._assemble(m_rr, "odd")]])
+
+    @cached_property
+    def stokes_double(self) -> np.ndarray:
+        """Block matrix K with K @ [u_y, u_r] = (1/(4 pi)) PV Int u . T . n dS,
+        T_ijk = -6 X_i X_j X_k / |X|^5, X = x - x_target, n outward (the kernel is only
+        log-singular on the surface after the azimuthal integration, so the PV integral is the
+        plain integral).  Assembled only on request (viscosity ratio != 1)."""
+        p = self.pairs
+        _, _, n_y, n_r, _ = self._quad_geometry
+        q_yy, q_yr, q_ry, q_rr = ring_stresslet(p.yh, p.dr, p.r, p.r0, n_y, n_r)
+        return np.block([[self._assemble(q_yy, "even"), self._assemble(q_yr, "odd")],
+                         [self._assemble(q_ry, "even"), self._assemble(q_rr, "odd")]]) / (4 * np.pi)

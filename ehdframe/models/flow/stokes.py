@@ -1,10 +1,14 @@
 """Stokes flow: interfacial velocity from the boundary-integral equation (NUMERICS.md §5).
 
-u(x0) = (1/(4 pi (1 + lambda))) Int G(x0, x) . f(x) dS(x)
-        + ((1 - lambda)/(1 + lambda)) (double layer),     G = I/r + x x/r^3,
-with f the traction the interface exerts on the fluids (velocity in units of stress scale
-times a / mu).  At lambda = 1 the double layer vanishes and is never assembled (Rallison &
-Acrivos 1978; Pozrikidis 1992 ch. 5).
+u(x0) = (1/(4 pi (1 + lambda))) Int G(x0, x) . f(x) dS(x) + kappa K[u](x0),
+kappa = (1 - lambda)/(1 + lambda),   K[u] = (1/(4 pi)) PV Int u . T . n dS,
+G = I/r + X X/r^3, T = -6 X X X/r^5, X = x - x0, with f the traction the interface exerts on
+the fluids (velocity in units of stress scale times a / mu).  Signs fixed by checks: on a
+sphere K[U] = -U for a translation and K[n] = n for the expansion mode, so rigid motions
+become free as lambda -> inf and the volume mode as lambda -> 0; the latter is removed by
+Wielandt deflation, adding kappa n <u . n>/A, which vanishes for the (volume-conserving)
+solution (Rallison & Acrivos 1978; Pozrikidis 1992 ch. 5 and §6.3).  At lambda = 1 the double
+layer vanishes and is never assembled.
 """
 
 from __future__ import annotations
@@ -13,7 +17,6 @@ import numpy as np
 from pydantic import Field
 
 from ehdframe import hookimpl
-from ehdframe.errors import ConfigError
 from ehdframe.interfaces import FlowSolver, Params
 
 
@@ -30,13 +33,6 @@ class StokesFlow(FlowSolver):
     description = "Boundary-integral Stokes flow; double layer only when viscosity_ratio != 1."
     Params = StokesParams
 
-    def __init__(self, params=None):
-        super().__init__(params)
-        if self.params.viscosity_ratio != 1.0:
-            raise ConfigError("fluid.viscosity_ratio: "
-                              f"{self.params.viscosity_ratio} is not supported yet; allowed: 1.0 "
-                              "(the double layer for lambda != 1 is not implemented)")
-
     def velocity(self, geometry, operators, f_n, f_t):
         g = geometry
         f_y = f_n * g.n_y + f_t * g.t_y
@@ -44,6 +40,13 @@ class StokesFlow(FlowSolver):
         lam = self.params.viscosity_ratio
         u = operators.stokes_single @ np.concatenate([f_y, f_r]) / (4.0 * np.pi * (1.0 + lam))
         n1 = g.n + 1
+        if lam != 1.0:
+            kappa = (1.0 - lam) / (1.0 + lam)
+            normal = np.concatenate([g.n_y, g.n_r])
+            flux_row = 2 * np.pi * np.tile(g.spectral.odd_weights * g.r * g.metric, 2) * normal
+            system = (np.eye(2 * n1) - kappa * operators.stokes_double
+                      + kappa * np.outer(normal, flux_row) / g.area)
+            u = np.linalg.solve(system, u)
         u_y, u_r = u[:n1], u[n1:]
         u_r[[0, -1]] = 0.0
         return u_y, u_r
