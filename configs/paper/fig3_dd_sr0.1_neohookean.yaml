@@ -1,0 +1,14 @@
+# Das & Thaokar, Fig. 3: DD(t) at Ca = 0.25, sigma_r = 0.1, neo-Hookean membrane, BEM-CM
+# (capacitor), C_m = 50, G_m = 0, eps_r = 1, t_H = 1, kappa_b = 0.001.
+# Paper: oblate at short times (compressive Maxwell stress), oblate-prolate transition near t = 243,
+# then the same prolate steady DD as sigma_r = 1, 10.  Skalak and neo-Hookean differ in the
+# intermediate (oblate) extremum: neo-Hookean (strain softening) deforms more.
+# Also Fig. 25 (neo-Hookean shapes at t = 0, 32, 75, 120, 175, inf).
+scene: capsule
+geometry: {n: 32}
+fluid: {viscosity_ratio: 1.0, t_h: 1.0}
+field: {model: capacitor, ca: 0.25, sigma_r: 0.1, eps_r: 1.0, c_m: 50.0, g_m: 0.0}
+membrane: {law: neo_hookean, params: {}}
+bending: {model: helfrich, kappa_b: 0.001}
+dynamics: {t_end: 3000.0, method: BDF, rtol: 1.0e-6, atol: 1.0e-9}
+output: {dir: runs/fig3_dd_sr0.1_neohookean, every: 5.0}

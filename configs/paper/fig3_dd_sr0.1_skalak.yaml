@@ -1,0 +1,15 @@
+# Das & Thaokar, Fig. 3: DD(t) at Ca = 0.25, sigma_r = 0.1, Skalak (C = 1) membrane, BEM-CM
+# (capacitor), C_m = 50, G_m = 0, eps_r = 1, t_H = 1, kappa_b = 0.001.
+# Paper: oblate at short times (compressive Maxwell stress), oblate-prolate transition near t = 243,
+# then the same prolate steady DD as sigma_r = 1, 10.  Skalak and neo-Hookean differ in the
+# intermediate (oblate) extremum: neo-Hookean (strain softening) deforms more.
+# Also Fig. 6 (shapes at t = 0, 28, 85, 110, 170, inf) and Fig. 9 (tensions, fields);
+# same physics as canonical_skalak_sr0.1.yaml.
+scene: capsule
+geometry: {n: 32}
+fluid: {viscosity_ratio: 1.0, t_h: 1.0}
+field: {model: capacitor, ca: 0.25, sigma_r: 0.1, eps_r: 1.0, c_m: 50.0, g_m: 0.0}
+membrane: {law: skalak, params: {C: 1.0}}
+bending: {model: helfrich, kappa_b: 0.001}
+dynamics: {t_end: 3000.0, method: BDF, rtol: 1.0e-6, atol: 1.0e-9}
+output: {dir: runs/fig3_dd_sr0.1_skalak, every: 5.0}

@@ -1,0 +1,12 @@
+# Das & Thaokar, Fig. 3: DD(t) at Ca = 0.25, sigma_r = 10, neo-Hookean membrane, BEM-CM
+# (capacitor), C_m = 50, G_m = 0, eps_r = 1, t_H = 1, kappa_b = 0.001.
+# Paper: large intermediate prolate DD (t_MW < t < t_cap), then relaxation to the same prolate steady DD
+# as the other sigma_r; Skalak and neo-Hookean nearly identical.
+scene: capsule
+geometry: {n: 32}
+fluid: {viscosity_ratio: 1.0, t_h: 1.0}
+field: {model: capacitor, ca: 0.25, sigma_r: 10.0, eps_r: 1.0, c_m: 50.0, g_m: 0.0}
+membrane: {law: neo_hookean, params: {}}
+bending: {model: helfrich, kappa_b: 0.001}
+dynamics: {t_end: 2000.0, method: BDF, rtol: 1.0e-6, atol: 1.0e-9}
+output: {dir: runs/fig3_dd_sr10_neohookean, every: 4.0}

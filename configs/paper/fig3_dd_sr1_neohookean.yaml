@@ -1,0 +1,12 @@
+# Das & Thaokar, Fig. 3: DD(t) at Ca = 0.25, sigma_r = 1, neo-Hookean membrane, BEM-CM
+# (capacitor), C_m = 50, G_m = 0, eps_r = 1, t_H = 1, kappa_b = 0.001.
+# Paper: intermediate maximum prolate DD at t = 132, then slow relaxation to a prolate steady state;
+# Skalak and neo-Hookean nearly identical.
+scene: capsule
+geometry: {n: 32}
+fluid: {viscosity_ratio: 1.0, t_h: 1.0}
+field: {model: capacitor, ca: 0.25, sigma_r: 1.0, eps_r: 1.0, c_m: 50.0, g_m: 0.0}
+membrane: {law: neo_hookean, params: {}}
+bending: {model: helfrich, kappa_b: 0.001}
+dynamics: {t_end: 2000.0, method: BDF, rtol: 1.0e-6, atol: 1.0e-9}
+output: {dir: runs/fig3_dd_sr1_neohookean, every: 5.0}
