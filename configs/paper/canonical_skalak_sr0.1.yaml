@@ -1,5 +1,6 @@
-# The seed paper's canonical capsule case (Das & Thaokar, Fig. 3/4): Skalak membrane (C = 1),
-# Ca = 0.25, sigma_r = 0.1, eps_r = 1, C_m = 50, G_m = 0, kappa_b = 0.001, t_H = 1, to t = 3000.
+# The seed paper's canonical capsule case (Das & Thaokar, Fig. 3 curve and Figs. 6, 9): Skalak (C = 1),
+# Ca = 0.25, sigma_r = 0.1, eps_r = 1, C_m = 50, G_m = 0, kappa_b = 0.001, t_H = 1, to t = 3000. Paper: oblate,
+# then oblate-prolate transition near t = 243 and a prolate steady state.
 scene: capsule
 geometry: {n: 32}
 fluid: {viscosity_ratio: 1.0, t_h: 1.0}
