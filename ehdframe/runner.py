@@ -49,6 +49,8 @@ class Runner:
 
     def _make_solver(self, state):
         dyn = self.cfg.dynamics
+        if dyn.method == "Euler":
+            return ExplicitEuler(self._rhs, state, dyn.t_end, dyn.dt)
         method = getattr(integrate, dyn.method)
         first = min(1e-2 * self.sim.t_h, self.cfg.output.every, dyn.t_end)
         return method(self._rhs, 0.0, state, dyn.t_end, rtol=dyn.rtol, atol=dyn.atol,
@@ -120,6 +122,30 @@ class Runner:
         eta = wall * (t_end - t) / max(t, 1e-30)
         print(f"\rt = {t:10.4g} / {t_end:g}  dt = {h:9.3g}  steps = {steps:7d}  "
               f"wall = {wall:7.1f} s  eta = {eta:7.1f} s", end="", file=sys.stderr)
+
+
+class ExplicitEuler:
+    """Fixed-step explicit Euler x(t + dt) = x(t) + dt f(x(t)) (the seed paper's scheme),
+    with the step/dense_output interface of scipy's OdeSolver (linear dense output)."""
+
+    def __init__(self, rhs, y0, t_bound, dt):
+        self.rhs, self.y, self.t, self.t_bound, self.dt = rhs, np.asarray(y0, float), 0.0, t_bound, dt
+        self.status, self.nfev = "running", 0
+        self._prev = (self.t, self.y)
+
+    def step(self):
+        h = min(self.dt, self.t_bound - self.t)
+        self._prev = (self.t, self.y)
+        self.y = self.y + h * self.rhs(self.t, self.y)
+        self.nfev += 1
+        self.t = self.t_bound if self.t_bound - (self.t + h) < 1e-12 * self.dt else self.t + h
+        if self.t >= self.t_bound:
+            self.status = "finished"
+        return None
+
+    def dense_output(self):
+        (t0, y0), t1, y1 = self._prev, self.t, self.y
+        return lambda t: y0 + (t - t0) / max(t1 - t0, 1e-300) * (y1 - y0)
 
 
 def _raise_interrupt(signum, frame):

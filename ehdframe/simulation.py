@@ -15,7 +15,7 @@ import numpy as np
 from ehdframe.errors import NumericalFailure
 from ehdframe.numerics.geometry import Geometry, initial_shape
 from ehdframe.numerics.operators import BoundaryOperators
-from ehdframe.numerics.quadrature import TargetQuadrature
+from ehdframe.numerics.quadrature import PanelQuadrature, TargetQuadrature
 from ehdframe.numerics.spectral import SpectralMeridian
 
 
@@ -35,7 +35,11 @@ class Simulation:
         self.cfg, self.components = cfg, components
         n = cfg.geometry.n
         self.spectral = SpectralMeridian(n)
-        self.quadrature = TargetQuadrature(self.spectral)
+        num = cfg.numerics
+        if num.quadrature == "gauss_panels":
+            self.quadrature = PanelQuadrature(self.spectral)
+        else:
+            self.quadrature = TargetQuadrature(self.spectral, num.quadrature_levels)
         self.reference = initial_shape(self.spectral, cfg.geometry.initial, cfg.geometry.aspect)
         self.t_h = cfg.fluid.t_h
         self.frozen = cfg.dynamics.frozen_shape
@@ -44,6 +48,7 @@ class Simulation:
         self.n_states = len(c.electrostatics.state_names)
         # the node velocity is spectrally filtered (top modes only) against the sawtooth
         # instability of compressed material meridians
+        self.filtered = num.filter
         self.filter_even = self.spectral.filter_matrix("even")
         self.filter_odd = self.spectral.filter_matrix("odd")
 
@@ -84,7 +89,8 @@ class Simulation:
             u_t = u_y * geometry.t_y + u_r * geometry.t_r
             if not self.frozen:
                 v_y, v_r = c.scene.node_velocity(geometry, u_y, u_r)
-                v_y, v_r = self.filter_even @ v_y, self.filter_odd @ v_r
+                if self.filtered:
+                    v_y, v_r = self.filter_even @ v_y, self.filter_odd @ v_r
                 shape_rate = np.concatenate([v_y, v_r[1:-1]]) / self.t_h
         fields.update(u_n=u_n / self.t_h, u_t=u_t / self.t_h, r=geometry.r, y=geometry.y)
         rate = np.concatenate([shape_rate, es.dstate_dt.ravel()])

@@ -48,7 +48,7 @@ COMMON_KEYS = {
                        "fluid.t_h"),
     "membrane": (),
     "bending": ("bending.kappa_b",),
-    "flow": ("fluid.viscosity_ratio",),
+    "flow": ("fluid.viscosity_ratio", "flow.imposed", "flow.ca"),
 }
 
 

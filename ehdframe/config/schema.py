@@ -9,7 +9,10 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
+from pydantic import (BaseModel, ConfigDict, Field, ValidationInfo, field_validator,
+                      model_validator)
+
+from ehdframe.config.presets import apply_preset
 
 #: A finite float (NaN and +-inf rejected).
 Finite = Annotated[float, Field(allow_inf_nan=False)]
@@ -34,7 +37,7 @@ class Section(BaseModel):
 class GeometryConfig(Section):
     """Discretisation and initial shape of the interface."""
 
-    n: int = spec(48, "Number of meridian intervals from pole to pole (nodes = n + 1); "
+    n: int = spec(32, "Number of meridian intervals from pole to pole (nodes = n + 1); "
                   "dimensionless.", "integer, 4 <= n <= 1024", ge=4, le=1024)
     initial: Literal["sphere", "spheroid"] = spec(
         "sphere", "Initial shape (unit equivalent-volume radius).", "sphere, spheroid")
@@ -99,6 +102,12 @@ class FlowConfig(Section):
     """Stokes flow solver."""
 
     solver: str = spec("stokes", "Name of a registered flow solver.", "a registered name")
+    imposed: Literal["none", "extensional"] = spec(
+        "none", "Imposed far-field flow: axisymmetric extensional u = G (y e_y - (r/2) e_r).",
+        "none, extensional")
+    ca: NonNegativeFloat = spec(
+        0.0, "Flow capillary number mu G a / gamma (drops; mu G a / E_s for capsules) of the "
+        "imposed flow; dimensionless.", "ca >= 0")
     params: ParamsDict = spec(dict, "Parameters of the solver, validated by its Params.",
                               "keys of the solver's Params")
 
@@ -109,24 +118,43 @@ class DynamicsConfig(Section):
     t_end: PositiveFloat = spec(10.0, "Final time, in units of the outer charge relaxation "
                                 "time t_e = eps_e eps0 / sigma_e (the kinematics are "
                                 "dx/dt = u / t_H).", "t_end > 0")
-    method: Literal["RK23", "RK45", "DOP853", "BDF", "Radau", "LSODA"] = spec(
-        "BDF", "Time integrator (scipy.integrate): explicit RK23/RK45/DOP853, or implicit BDF/"
-        "Radau/LSODA with a finite-difference Jacobian (stiff capsules, long runs).",
-        "RK23, RK45, DOP853, BDF, Radau, LSODA")
+    method: Literal["RK23", "RK45", "DOP853", "BDF", "Radau", "LSODA", "Euler"] = spec(
+        "BDF", "Time integrator: scipy.integrate's explicit RK23/RK45/DOP853, implicit BDF/"
+        "Radau/LSODA with a finite-difference Jacobian (stiff capsules, long runs), or "
+        "fixed-step explicit Euler (the paper's method, dynamics.dt).",
+        "RK23, RK45, DOP853, BDF, Radau, LSODA, Euler")
     frozen_shape: bool = spec(False, "Hold the shape fixed; only the electric state evolves.",
                               "true, false")
-    rtol: PositiveFloat = spec(1e-5, "Relative local error tolerance of the adaptive "
+    rtol: PositiveFloat = spec(1e-6, "Relative local error tolerance of the adaptive "
                                "integrator; dimensionless.", "0 < rtol <= 0.1", le=0.1)
-    atol: PositiveFloat = spec(1e-8, "Absolute local error tolerance of the adaptive "
+    atol: PositiveFloat = spec(1e-9, "Absolute local error tolerance of the adaptive "
                                "integrator.", "atol > 0")
     dt_max: PositiveFloat | None = spec(None, "Largest time step (time units); null: no limit.",
                                         "dt_max > 0 or null")
+    dt: PositiveFloat = spec(0.01, "Fixed step of the explicit Euler method (method: Euler); "
+                             "time units.", "dt > 0")
     max_steps: int = spec(200000, "Maximum number of accepted time steps.", "max_steps >= 1",
                           ge=1)
     steady_tol: NonNegativeFloat = spec(
         0.0, "Steady-state tolerance on the interface velocity (interpreted by the "
         "simulation): if > 0 the run stops with status steady once the shape stops changing; "
         "0 disables.", "steady_tol >= 0")
+
+
+class NumericsConfig(Section):
+    """Discretisation knobs; ``preset`` fills the ones not given (ehdframe.config.presets)."""
+
+    preset: Literal["default", "paper", "reference"] = spec(
+        "default", "Numerical preset: paper (the seed's method, the baseline), default (fast "
+        "and accurate), reference (converged).", "default, paper, reference")
+    quadrature: Literal["tanh_sinh", "gauss_panels"] = spec(
+        "tanh_sinh", "Meridian quadrature: target-specific tanh-sinh (spectral), or 16-point "
+        "Gauss–Legendre per element as in the paper.", "tanh_sinh, gauss_panels")
+    quadrature_levels: int | None = spec(
+        None, "tanh-sinh points per half-interval side; null: max(24, 5 n / 4).",
+        "8 <= quadrature_levels <= 4096 or null", ge=8, le=4096)
+    filter: bool = spec(True, "Exponential spectral filter (top modes) of the node velocity.",
+                        "true, false")
 
 
 class OutputConfig(Section):
@@ -152,4 +180,10 @@ class RunConfig(Section):
     bending: BendingConfig = spec(BendingConfig, "Bending model.", "a mapping")
     flow: FlowConfig = spec(FlowConfig, "Flow solver.", "a mapping")
     dynamics: DynamicsConfig = spec(DynamicsConfig, "Time integration.", "a mapping")
+    numerics: NumericsConfig = spec(NumericsConfig, "Discretisation and presets.", "a mapping")
     output: OutputConfig = spec(OutputConfig, "Outputs.", "a mapping")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _fill_preset(cls, data: Any) -> Any:
+        return apply_preset(data)

@@ -77,3 +77,45 @@ class TargetQuadrature:
     @cached_property
     def interp_odd(self) -> np.ndarray:
         return self.spectral.interpolation(self.points, "odd")
+
+
+@dataclass
+class PanelQuadrature:
+    """The seed paper's rule, as a baseline: 16-point Gauss–Legendre on every element
+    [alpha_j, alpha_j+1]; on the two elements next to the target the log singularity is
+    smoothed by the substitution alpha = alpha_i +- h u^2 (graded towards the target).
+    Same interface as :class:`TargetQuadrature` (points, weights, offsets, interpolation)."""
+
+    spectral: SpectralMeridian
+    order: int = 16
+
+    def __post_init__(self):
+        n, alpha = self.spectral.n, self.spectral.alpha
+        u, w = np.polynomial.legendre.leggauss(self.order)
+        u, w = 0.5 * (u + 1.0), 0.5 * w
+        h = np.pi / n
+        plain_off = (np.arange(n)[:, None] + u[None, :]) * h  # element j: alpha_j + u h
+        points = np.broadcast_to(plain_off.ravel(), (n + 1, n * self.order)).copy()
+        weights = np.full_like(points, 0.0) + np.tile(w * h, n)
+        offsets = points - alpha[:, None]
+        for i in range(n + 1):
+            for j, side in ((i - 1, -1.0), (i, 1.0)):  # elements ending / starting at node i
+                if not 0 <= j < n:
+                    continue
+                cols = slice(j * self.order, (j + 1) * self.order)
+                offsets[i, cols] = side * h * u**2
+                points[i, cols] = alpha[i] + offsets[i, cols]
+                weights[i, cols] = 2.0 * h * u * w
+        self.points, self.weights, self.offsets = points, weights, offsets
+
+    @property
+    def size(self) -> int:
+        return self.points.shape[1]
+
+    @cached_property
+    def interp_even(self) -> np.ndarray:
+        return self.spectral.interpolation(self.points, "even")
+
+    @cached_property
+    def interp_odd(self) -> np.ndarray:
+        return self.spectral.interpolation(self.points, "odd")

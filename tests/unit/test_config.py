@@ -24,9 +24,10 @@ def errors_of(tmp_path, text, overrides=()):
 
 def test_defaults(tmp_path):
     cfg = load_config(write(tmp_path, "scene: drop\n"))
-    assert cfg.geometry.n == 48 and cfg.geometry.initial == "sphere"
+    assert cfg.geometry.n == 32 and cfg.geometry.initial == "sphere"  # numerics.preset default
     assert cfg.field.model == "none" and cfg.field.c_m == 50.0
-    assert cfg.dynamics.rtol == 1e-5 and cfg.dynamics.dt_max is None
+    assert cfg.dynamics.rtol == 1e-6 and cfg.dynamics.dt_max is None
+    assert cfg.numerics.preset == "default" and cfg.dynamics.method == "BDF"
     assert cfg.output.dir == "run" and cfg.membrane.law == "skalak"
 
 
@@ -141,7 +142,7 @@ def test_every_float_rejects_non_finite(bad):
     floats = [(path, name) for path, section in _sections()
               for name, info in section.model_fields.items()
               if "float" in str(info.annotation)]
-    assert len(floats) == 15
+    assert len(floats) == 17  # incl. flow.ca and dynamics.dt
     for path, name in floats:
         with pytest.raises(ConfigError, match=f"^{path}.{name}: .* not a finite number"):
             validate_config({"scene": "drop", path: {name: bad}})

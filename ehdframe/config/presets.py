@@ -1,0 +1,50 @@
+"""Numerical presets (``numerics.preset``): defaults for the discretisation knobs that a user
+did not set explicitly.  Any key set in the config wins over its preset value.
+
+- ``paper``: the seed paper's method as a baseline — 60 intervals pole to pole, 16-point
+  Gauss–Legendre per element (``numerics.quadrature: gauss_panels``), explicit Euler with a
+  fixed step, no spectral filter.
+- ``default``: fast and accurate — 32 intervals, target-specific tanh-sinh quadrature,
+  implicit BDF with rtol 1e-6.
+- ``reference``: converged, for error measurement — 64 intervals, BDF with rtol 1e-9.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+PRESETS: dict[str, dict[str, dict[str, Any]]] = {
+    "paper": {
+        "geometry": {"n": 60},
+        "numerics": {"quadrature": "gauss_panels", "filter": False},
+        "dynamics": {"method": "Euler", "dt": 0.01},
+    },
+    "default": {
+        "geometry": {"n": 32},
+        "numerics": {"quadrature": "tanh_sinh", "filter": True},
+        "dynamics": {"method": "BDF", "rtol": 1e-6, "atol": 1e-9},
+    },
+    "reference": {
+        "geometry": {"n": 64},
+        "numerics": {"quadrature": "tanh_sinh", "filter": True},
+        "dynamics": {"method": "BDF", "rtol": 1e-9, "atol": 1e-12},
+    },
+}
+
+
+def apply_preset(data: Any) -> Any:
+    """Fill the preset's values into a raw config mapping where the user gave none."""
+    if not isinstance(data, dict):
+        return data
+    numerics = data.get("numerics")
+    name = numerics.get("preset", "default") if isinstance(numerics, dict) else "default"
+    preset = PRESETS.get(name)
+    if preset is None:  # the schema reports the bad name
+        return data
+    out = dict(data)
+    for section, values in preset.items():
+        given = out.get(section, {})
+        if not isinstance(given, dict):
+            continue
+        out[section] = {**values, **given}
+    return out
