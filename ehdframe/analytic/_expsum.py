@@ -99,7 +99,9 @@ class ExpSum:
         t = np.asarray(t, float)
         e = np.exp(np.multiply.outer(t, self.rates))  # (*t.shape, n)
         val = np.tensordot(e, self.coefs, axes=([-1], [0]))
-        return np.real_if_close(val, tol=1e6).real if np.all(np.abs(np.imag(val)) < 1e-9 * (1 + np.abs(val))) else val
+        if np.all(np.abs(val.imag) <= 1e-9 * (1.0 + np.abs(val))):
+            return val.real
+        return val
 
     def derivative(self):
         return ExpSum(self.rates, self.coefs * self.rates.reshape((-1,) + (1,) * len(self.shape)))

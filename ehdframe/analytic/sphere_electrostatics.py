@@ -63,6 +63,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import expm
 
+from ehdframe.analytic._expsum import ExpSum
+
 __all__ = [
     "SphereSurfaceFields",
     "harmonic_surface_fields",
@@ -86,6 +88,7 @@ __all__ = [
     "sem_amplitudes",
     "sem_sphere",
     "sem_stresses_closed_form",
+    "amplitude_expsums",
 ]
 
 
@@ -166,9 +169,13 @@ def stress_modes(A, B, eps_r=1.0):
 
     Derivation: insert the surface fields into tau_n, tau_t; cos^2 = (1+2P2)/3,
     sin^2 = 2(1-P2)/3, sin cos = sin(2theta)/2.  Note ``sin(2 theta) = -(2/3) dP2/dtheta``.
+    ``A``, ``B`` may also be exponential sums (:func:`amplitude_expsums`); the result is then
+    exact exponential sums of t.
     """
-    A = np.asarray(A, float)
-    B = np.asarray(B, float)
+    if not isinstance(A, ExpSum):
+        A = np.asarray(A, float)
+    if not isinstance(B, ExpSum):
+        B = np.asarray(B, float)
     alpha = 0.5 * ((1.0 + 2.0 * B) ** 2 - eps_r * A**2)
     beta = -0.5 * ((B - 1.0) ** 2 - eps_r * A**2)
     gamma = 0.5 * ((1.0 + 2.0 * B) * (B - 1.0) + eps_r * A**2)
@@ -470,3 +477,50 @@ def sem_stresses_closed_form(t, theta, sigma_r, C_m=50.0):
                       + ((8 - 5 * sr**2) * e**2 + 2 * sr * (2 + sr) * e - (2 + sr) ** 2) * s2) / d
     tt = 9.0 / 4.0 * ((2 + sr**2) * e**2 - sr * (2 + sr) * e) * np.sin(2 * theta) / d
     return tn, tt
+
+
+# --------------------------------------------------------------------------------------------
+# exact exponential-sum representation of the amplitudes
+# --------------------------------------------------------------------------------------------
+def amplitude_expsums(model, sigma_r=1.0, eps_r=1.0, C_m=50.0, G_m=0.0):
+    """Amplitudes ``(A(t), B(t))`` as exact exponential sums of t (objects callable on t).
+
+    ``model``:
+
+    * ``"perfect"``: constants of :func:`perfect_dielectric_amplitudes`;
+    * ``"leaky"``: quasi-static leaky dielectric (constants, :func:`leaky_dielectric_amplitudes`);
+    * ``"leaky_transient"``: charge relaxation from q = 0, rates {0, -1/t_MW}
+      (:func:`leaky_dielectric_transient_amplitudes`);
+    * ``"sem"``: Schwan/SEM, rates {0, -1/t_cap} (:func:`sem_amplitudes`);
+    * ``"cm"``: capacitor model, rates {0, eigenvalues of K} (:func:`capacitor_sphere_modes`).
+
+    Feeding them to :func:`stress_modes` gives the traction modes as exact exponential sums
+    (rates up to twice those above), used by the small-deformation theories.
+    """
+    if model == "perfect":
+        A, B = perfect_dielectric_amplitudes(eps_r)
+        return ExpSum.const(A), ExpSum.const(B)
+    if model == "leaky":
+        A, B = leaky_dielectric_amplitudes(sigma_r)
+        return ExpSum.const(A), ExpSum.const(B)
+    if model == "leaky_transient":
+        Qinf = 3.0 * (sigma_r - eps_r) / (sigma_r + 2.0)
+        Q = ExpSum([0.0, -1.0 / maxwell_wagner_time(sigma_r, eps_r)], [Qinf, -Qinf])
+        A = (Q - 3.0) / (2.0 + eps_r)
+        return A, A + 1.0
+    if model == "sem":
+        k = (2.0 * sigma_r / (2.0 + sigma_r) + G_m) / C_m
+        if k == 0:
+            P = ExpSum.const(0.0)
+        else:
+            Pinf = 3.0 * sigma_r / (2.0 * sigma_r + G_m * (2.0 + sigma_r))
+            P = ExpSum([0.0, -k], [Pinf, -Pinf])
+        A = (2.0 * P - 3.0) / (2.0 + sigma_r)
+        return A, -(1.0 + sigma_r * A) / 2.0
+    if model == "cm":
+        x_inf, w, vecs = capacitor_sphere_modes(sigma_r, eps_r, C_m, G_m)
+        rates = np.concatenate([[0.0], w])
+        A = ExpSum(rates, np.concatenate([[x_inf[0]], vecs[0]]))
+        B = ExpSum(rates, np.concatenate([[x_inf[1]], vecs[1]]))
+        return A, B
+    raise ValueError(f"unknown model {model!r}")
