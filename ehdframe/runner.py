@@ -47,24 +47,37 @@ class Runner:
         self.writer.append_row({"t": t, "dd": dd, "volume": geometry.volume,
                                 "area": geometry.area, "centroid_y": geometry.centroid_y})
 
-    def _make_solver(self, state):
+    @property
+    def horizon(self) -> float:
         dyn = self.cfg.dynamics
+        return dyn.t_max if dyn.t_end == "steady" else dyn.t_end
+
+    @property
+    def steady_tol(self) -> float:
+        dyn = self.cfg.dynamics
+        return dyn.steady_tol or (1e-7 if dyn.t_end == "steady" else 0.0)
+
+    def _make_solver(self, state):
+        dyn, t_end = self.cfg.dynamics, self.horizon
         if dyn.method == "Euler":
-            return ExplicitEuler(self._rhs, state, dyn.t_end, dyn.dt)
+            return ExplicitEuler(self._rhs, state, t_end, dyn.dt)
         method = getattr(integrate, dyn.method)
-        first = min(1e-2 * self.sim.t_h, self.cfg.output.every, dyn.t_end)
-        return method(self._rhs, 0.0, state, dyn.t_end, rtol=dyn.rtol, atol=dyn.atol,
+        first = min(1e-2 * self.sim.t_h, self.cfg.output.every, t_end)
+        return method(self._rhs, 0.0, state, t_end, rtol=dyn.rtol, atol=dyn.atol,
                       max_step=dyn.dt_max or np.inf, first_step=first)
 
     def run(self) -> dict:
         sim, dyn, every = self.sim, self.cfg.dynamics, self.cfg.output.every
         wall0 = time.perf_counter()
         t, state, steps = 0.0, sim.initial_state(), 0
-        status, message = "completed", f"reached t_end = {dyn.t_end:g}"
+        t_end, steady_tol = self.horizon, self.steady_tol
+        status, message = "completed", f"reached t_end = {t_end:g}"
+        if dyn.t_end == "steady":
+            status, message = "failed", f"no steady state before t_max = {t_end:g}"
         previous = signal.signal(signal.SIGTERM, _raise_interrupt)
         try:
             self._record(0.0, state, snapshot=True)
-            outputs = list(np.arange(every, dyn.t_end, every)) + [dyn.t_end]
+            outputs = list(np.arange(every, t_end, every)) + [t_end]
             solver = self._make_solver(state)
             while solver.status == "running":
                 if steps >= dyn.max_steps:
@@ -87,9 +100,9 @@ class Runner:
                 if dense is None:
                     self._record(t, state, snapshot=False)
                 self._progress(t, t - t_old, steps, wall0)
-                if dyn.steady_tol > 0 and np.abs(rate).max() < dyn.steady_tol:
+                if steady_tol > 0 and np.abs(rate).max() < steady_tol:
                     status = "steady"
-                    message = f"steady state (max rate < {dyn.steady_tol:g}) at t = {t:.6g}"
+                    message = f"steady state (max rate < {steady_tol:g}) at t = {t:.6g}"
                     self._record(t, state, snapshot=True)
                     break
         except NumericalFailure as exc:
@@ -117,7 +130,7 @@ class Runner:
     def _progress(self, t, h, steps, wall0):
         if self.quiet or steps % 20:
             return
-        t_end = self.cfg.dynamics.t_end
+        t_end = self.horizon
         wall = time.perf_counter() - wall0
         eta = wall * (t_end - t) / max(t, 1e-30)
         print(f"\rt = {t:10.4g} / {t_end:g}  dt = {h:9.3g}  steps = {steps:7d}  "

@@ -115,9 +115,12 @@ class FlowConfig(Section):
 class DynamicsConfig(Section):
     """Time integration."""
 
-    t_end: PositiveFloat = spec(10.0, "Final time, in units of the outer charge relaxation "
-                                "time t_e = eps_e eps0 / sigma_e (the kinematics are "
-                                "dx/dt = u / t_H).", "t_end > 0")
+    t_end: PositiveFloat | Literal["steady"] = spec(
+        10.0, "Final time, in units of the outer charge relaxation time t_e = eps_e eps0 / "
+        "sigma_e (the kinematics are dx/dt = u / t_H); or 'steady': run until the state stops "
+        "changing (dynamics.steady_tol, 1e-7 if 0) or dynamics.t_max.", "t_end > 0 or 'steady'")
+    t_max: PositiveFloat = spec(1e5, "Time limit of a t_end: steady run; time units.",
+                                "t_max > 0")
     method: Literal["RK23", "RK45", "DOP853", "BDF", "Radau", "LSODA", "Euler"] = spec(
         "BDF", "Time integrator: scipy.integrate's explicit RK23/RK45/DOP853, implicit BDF/"
         "Radau/LSODA with a finite-difference Jacobian (stiff capsules, long runs), or "
