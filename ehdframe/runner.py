@@ -27,10 +27,15 @@ class Runner:
         self.writer.write_config(resolved)
         self.stats = {"dd_max": -np.inf, "t_dd_max": 0.0, "dd_min": np.inf, "t_dd_min": 0.0}
         self.evaluations = 0
+        self.jacobians = 0
 
     def _rhs(self, t, state):
         self.evaluations += 1
         return self.sim.rhs(t, state)
+
+    def _jacobian(self, t, state):
+        self.jacobians += 1
+        return self.sim.jacobian(t, state)
 
     def _record(self, t, state, snapshot: bool) -> None:
         if snapshot:
@@ -63,8 +68,11 @@ class Runner:
             return ExplicitEuler(self._rhs, state, t_end, dyn.dt)
         method = getattr(integrate, dyn.method)
         first = min(1e-2 * self.sim.t_h, self.cfg.output.every, t_end)
+        implicit = dyn.method in ("BDF", "Radau", "LSODA")
+        frozen_jac = self.cfg.numerics.jacobian == "frozen"
+        extra = {"jac": self._jacobian} if implicit and frozen_jac else {}
         return method(self._rhs, 0.0, state, t_end, rtol=dyn.rtol, atol=dyn.atol,
-                      max_step=dyn.dt_max or np.inf, first_step=first)
+                      max_step=dyn.dt_max or np.inf, first_step=first, **extra)
 
     def run(self) -> dict:
         sim, dyn, every = self.sim, self.cfg.dynamics, self.cfg.output.every
@@ -119,7 +127,7 @@ class Runner:
         summary = {"status": status, "message": message, "t_final": t, "steps": steps,
                    "wall_s": time.perf_counter() - wall0, "dd_final": geometry.deformation,
                    **self.stats, "volume_drift": (geometry.volume - volume0) / volume0,
-                   "rhs_evaluations": self.evaluations}
+                   "rhs_evaluations": self.evaluations, "jacobians": self.jacobians}
         self.writer.write_summary(summary)
         self.writer.close()
         if not self.quiet:

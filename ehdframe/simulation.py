@@ -99,6 +99,55 @@ class Simulation:
     def rhs(self, t: float, state: np.ndarray) -> np.ndarray:
         return self.evaluate(state).rate
 
+    # -- approximate Jacobian for implicit integrators -----------------------------------------
+    def _shape_rate(self, geometry, operators, tau_n, tau_t) -> np.ndarray:
+        c = self.components
+        f_n, f_t, _ = c.scene.interface_traction(geometry)
+        u_y, u_r = c.flow.velocity(geometry, operators, f_n + tau_n, f_t + tau_t)
+        v_y, v_r = c.scene.node_velocity(geometry, u_y, u_r)
+        if self.filtered:
+            v_y, v_r = self.filter_even @ v_y, self.filter_odd @ v_r
+        return np.concatenate([v_y, v_r[1:-1]]) / self.t_h
+
+    def jacobian(self, t: float, state: np.ndarray) -> np.ndarray:
+        """Frozen-operator Jacobian of the right-hand side.
+
+        Columns by finite differences, but with the boundary operators (and the Maxwell
+        traction, for shape columns) of the current shape held fixed: the stiff parts —
+        elasticity, bending, surface tension acting through the Stokes operator, and the
+        linear electric relaxation — are captured at the cost of cheap traction evaluations
+        instead of 4N re-assemblies.  Implicit integrators use it only to converge their
+        Newton iterations; the accuracy of the solution does not depend on it.
+        """
+        c = self.components
+        geometry, electric = self.unpack(state)
+        operators = BoundaryOperators(geometry, self.quadrature)
+        es = c.electrostatics.evaluate(geometry, operators, electric)
+        n_shape = 2 * geometry.n
+        jac = np.zeros((state.size, state.size))
+        if self.frozen:
+            base_shape = np.zeros(n_shape)
+        else:
+            base_shape = self._shape_rate(geometry, operators, es.tau_n, es.tau_t)
+            for j in range(n_shape):
+                step = 1e-7 * max(1.0, abs(state[j]))
+                trial = state.copy()
+                trial[j] += step
+                g_j, _ = self.unpack(trial)
+                jac[:n_shape, j] = (self._shape_rate(g_j, operators, es.tau_n, es.tau_t)
+                                    - base_shape) / step
+        base_electric = es.dstate_dt.ravel()
+        for j in range(n_shape, state.size):
+            step = 1e-7 * max(1.0, abs(state[j]))
+            trial = electric.ravel().copy()
+            trial[j - n_shape] += step
+            es_j = c.electrostatics.evaluate(geometry, operators, trial.reshape(electric.shape))
+            jac[n_shape:, j] = (es_j.dstate_dt.ravel() - base_electric) / step
+            if not self.frozen:
+                jac[:n_shape, j] = (self._shape_rate(geometry, operators, es_j.tau_n, es_j.tau_t)
+                                    - base_shape) / step
+        return jac
+
     # -- failure detection ----------------------------------------------------------------------
     def check(self, t: float, state: np.ndarray, rate: np.ndarray) -> None:
         """Raise NumericalFailure on NaN, collapsing nodes, pinch-off or runaway velocity."""

@@ -158,6 +158,10 @@ class NumericsConfig(Section):
         "8 <= quadrature_levels <= 4096 or null", ge=8, le=4096)
     filter: bool = spec(True, "Exponential spectral filter (top modes) of the node velocity.",
                         "true, false")
+    jacobian: Literal["frozen", "finite_difference"] = spec(
+        "frozen", "Jacobian for the implicit integrators: frozen boundary operators (cheap, "
+        "approximate) or full finite differences of the right-hand side (one evaluation per "
+        "unknown).", "frozen, finite_difference")
 
 
 class OutputConfig(Section):

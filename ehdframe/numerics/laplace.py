@@ -67,7 +67,14 @@ class TransmissionSolver:
         return sol[:n1], sol[n1:]
 
     def response_matrix(self, which: str) -> np.ndarray:
-        """d psi_e / d(phi_m) (``which="phi_m"``) or d psi_e / d(flux jump) as a matrix."""
+        """d psi_e / d(phi_m) (``which="phi_m"``) or d psi_e / d(flux jump) as a matrix
+        (cached)."""
+        cache = self.__dict__.setdefault("_responses", {})
+        if which not in cache:
+            cache[which] = self._response(which)
+        return cache[which]
+
+    def _response(self, which: str) -> np.ndarray:
         n1 = self._s.shape[0]
         rhs_top = -self._half_plus_d if which == "phi_m" else self._s / self.a_in
         rhs = np.vstack([rhs_top, np.zeros((n1, n1))])

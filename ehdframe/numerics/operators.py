@@ -72,6 +72,17 @@ class BoundaryOperators:
         interp = self.quadrature.interp_even if parity == "even" else self.quadrature.interp_odd
         return np.einsum("iq,iqj->ij", weights * kernel, interp, optimize=True)
 
+    def transmission(self, a_in: float, a_out: float = 1.0):
+        """The electrostatic transmission solver for this shape and flux ratio (cached: its
+        LU factorisation is shared by every solve on the shape, e.g. Jacobian columns)."""
+        from ehdframe.numerics.laplace import TransmissionSolver
+
+        cache = self.__dict__.setdefault("_transmission", {})
+        key = (float(a_in), float(a_out))
+        if key not in cache:
+            cache[key] = TransmissionSolver(self, a_in, a_out)
+        return cache[key]
+
     @cached_property
     def laplace_single(self) -> np.ndarray:
         """S[sigma](x_i) = Int sigma(x) / (4 pi |x - x_i|) dS(x)."""

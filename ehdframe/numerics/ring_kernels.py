@@ -17,9 +17,10 @@ from functools import cached_property
 import numpy as np
 from scipy.special import ellipe, ellipkm1
 
-#: below this b = 2 r r0 / s the series is used (its terms fall like b^j)
-SERIES_SWITCH = 0.15
-SERIES_TERMS = 48
+#: below this b = 2 r r0 / s the series is used (its terms fall like b^j; the closed forms
+#: lose ~eps / b^2 relative there)
+SERIES_SWITCH = 0.1
+SERIES_TERMS = 26
 
 
 def _cos_power_integrals(pmax: int) -> np.ndarray:
@@ -34,15 +35,28 @@ def _cos_power_integrals(pmax: int) -> np.ndarray:
 _COSINT = _cos_power_integrals(SERIES_TERMS + 4)
 
 
-def _series(k: int, l: int, s: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Binomial series of I_kl for small b."""
+def _series_coefficients(k: int, l: int) -> np.ndarray:
     j = np.arange(SERIES_TERMS)
     coeff = np.ones(SERIES_TERMS)
     coeff[1:] = np.cumprod((0.5 * k + j[:-1]) / (j[:-1] + 1.0))
-    coeff = coeff * _COSINT[j + l]
-    keep = coeff != 0.0
-    powers = b[..., None] ** j[keep]
-    return s ** (-0.5 * k) * (powers @ coeff[keep])
+    return coeff * _COSINT[j + l]
+
+
+_COEFFS = {(k, l): _series_coefficients(k, l) for k in (1, 3, 5) for l in range(4)}
+
+
+def _series(k: int, l: int, s: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Binomial series of I_kl for small b (Horner in b^2; only j + l even terms survive)."""
+    coeff = _COEFFS[(k, l)]
+    start = l % 2  # first j with j + l even
+    c = coeff[start::2]
+    b2 = b * b
+    acc = np.full_like(b, c[-1])
+    for value in c[-2::-1]:
+        acc = acc * b2 + value
+    if start:
+        acc = acc * b
+    return s ** (-0.5 * k) * acc
 
 
 @dataclass

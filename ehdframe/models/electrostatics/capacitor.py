@@ -19,7 +19,6 @@ from ehdframe.interfaces import ElectrostaticsModel, Params
 from ehdframe.models.electrostatics._common import (ConductivityRatio, ElectricCapillary,
                                                     MembraneCapacitance, MembraneConductance,
                                                     PermittivityRatio, pack_result)
-from ehdframe.numerics.laplace import TransmissionSolver
 
 
 class CapacitorParams(Params):
@@ -44,7 +43,7 @@ class Capacitor(ElectrostaticsModel):
     def evaluate(self, geometry, operators, state):
         p = self.params
         phi_m, charge = state
-        solver = TransmissionSolver(operators, p.eps_r)
+        solver = operators.transmission(p.eps_r)
         field = solver.fields(phi_m=phi_m, flux_jump=charge)
         dq = p.sigma_r * field.e_n_in - field.e_n_out
         a_mat = solver.response_matrix("phi_m")

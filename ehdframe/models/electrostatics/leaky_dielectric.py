@@ -15,7 +15,6 @@ from ehdframe import hookimpl
 from ehdframe.interfaces import ElectrostaticsModel, Params
 from ehdframe.models.electrostatics._common import (ConductivityRatio, ElectricCapillary,
                                                     PermittivityRatio, pack_result)
-from ehdframe.numerics.laplace import TransmissionSolver
 
 
 class LeakyDielectricParams(Params):
@@ -44,12 +43,12 @@ class LeakyDielectric(ElectrostaticsModel):
     def evaluate(self, geometry, operators, state):
         p = self.params
         if not p.charge_relaxation:
-            field = TransmissionSolver(operators, p.sigma_r).fields()
+            field = operators.transmission(p.sigma_r).fields()
             charge = field.e_n_out - p.eps_r * field.e_n_in
             return pack_result(field, p.ca, p.eps_r, None, np.zeros((0, geometry.n + 1)),
                                charge=charge)
         charge = state[0]
-        field = TransmissionSolver(operators, p.eps_r).fields(flux_jump=charge)
+        field = operators.transmission(p.eps_r).fields(flux_jump=charge)
         rate = p.sigma_r * field.e_n_in - field.e_n_out
         return pack_result(field, p.ca, p.eps_r, None, rate[None, :], charge=charge)
 

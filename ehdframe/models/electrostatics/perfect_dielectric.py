@@ -8,7 +8,6 @@ from ehdframe import hookimpl
 from ehdframe.interfaces import ElectrostaticsModel, Params
 from ehdframe.models.electrostatics._common import (ElectricCapillary, PermittivityRatio,
                                                     pack_result)
-from ehdframe.numerics.laplace import TransmissionSolver
 
 
 class PerfectDielectricParams(Params):
@@ -29,7 +28,7 @@ class PerfectDielectric(ElectrostaticsModel):
 
     def evaluate(self, geometry, operators, state):
         p = self.params
-        field = TransmissionSolver(operators, p.eps_r).fields()
+        field = operators.transmission(p.eps_r).fields()
         return pack_result(field, p.ca, p.eps_r, None, np.zeros((0, geometry.n + 1)))
 
 

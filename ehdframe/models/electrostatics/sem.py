@@ -15,7 +15,6 @@ from ehdframe.interfaces import ElectrostaticsModel, Params
 from ehdframe.models.electrostatics._common import (ConductivityRatio, ElectricCapillary,
                                                     MembraneCapacitance, MembraneConductance,
                                                     PermittivityRatio, pack_result)
-from ehdframe.numerics.laplace import TransmissionSolver
 
 
 class SemParams(Params):
@@ -40,7 +39,7 @@ class Sem(ElectrostaticsModel):
     def evaluate(self, geometry, operators, state):
         p = self.params
         phi_m = state[0]
-        field = TransmissionSolver(operators, p.sigma_r).fields(phi_m=phi_m)
+        field = operators.transmission(p.sigma_r).fields(phi_m=phi_m)
         dphi = (field.e_n_out - p.g_m * phi_m) / p.c_m
         return pack_result(field, p.ca, p.eps_r, phi_m, dphi[None, :])
 
