@@ -7,6 +7,7 @@ float is finite.  Each field's ``description`` ends with ``Allowed: ...``, also 
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Any, Literal
 
 from pydantic import (BaseModel, ConfigDict, Field, ValidationInfo, field_validator,
@@ -115,12 +116,25 @@ class FlowConfig(Section):
 class DynamicsConfig(Section):
     """Time integration."""
 
-    t_end: PositiveFloat | Literal["steady"] = spec(
+    t_end: float | str = spec(
         10.0, "Final time, in units of the outer charge relaxation time t_e = eps_e eps0 / "
         "sigma_e (the kinematics are dx/dt = u / t_H); or 'steady': run until the state stops "
         "changing (dynamics.steady_tol, 1e-7 if 0) or dynamics.t_max.", "t_end > 0 or 'steady'")
     t_max: PositiveFloat = spec(1e5, "Time limit of a t_end: steady run; time units.",
                                 "t_max > 0")
+
+    @field_validator("t_end", mode="before")
+    @classmethod
+    def _t_end_number_or_steady(cls, v: Any) -> Any:
+        if v == "steady":
+            return v
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise ValueError("must be a number > 0 or 'steady'")
+        if not math.isfinite(v):
+            raise ValueError("not a finite number")
+        if v <= 0:
+            raise ValueError("must be > 0 (or 'steady')")
+        return float(v)
     method: Literal["RK23", "RK45", "DOP853", "BDF", "Radau", "LSODA", "Euler"] = spec(
         "BDF", "Time integrator: scipy.integrate's explicit RK23/RK45/DOP853, implicit BDF/"
         "Radau/LSODA with a finite-difference Jacobian (stiff capsules, long runs), or "
