@@ -76,6 +76,13 @@ class ElectrostaticsModel(Plugin):
                  state: np.ndarray) -> ElectricResult:
         """Fields, Maxwell traction and d(state)/dt at fixed shape."""
 
+    def transport(self, geometry: Geometry, state: np.ndarray, u_n: np.ndarray,
+                  u_t: np.ndarray, v_t: np.ndarray) -> np.ndarray | None:
+        """Extra d(state)/dt from the motion of the interface (e.g. convection of surface
+        charge), given the fluid velocity (u_n, u_t) and the nodes' tangential velocity v_t,
+        all in time units; None (the default) when the state does not move with the fluid."""
+        return None
+
 
 class MembraneLaw(Plugin):
     """Hyperelastic in-plane law of a capsule membrane, stresses scaled by E_s (surface Young
@@ -131,6 +138,15 @@ class Scene(Plugin):
     def interface_traction(self, geometry: Geometry) -> tuple[np.ndarray, np.ndarray, dict]:
         """Restoring traction (f_n, f_t) of the interface on the fluids, and named nodal
         diagnostics (e.g. membrane tensions) for the outputs."""
+
+    def interface_velocity(self, geometry: Geometry, operators: BoundaryOperators,
+                           flow: FlowSolver, f_n: np.ndarray,
+                           f_t: np.ndarray) -> tuple[np.ndarray, np.ndarray, dict]:
+        """Fluid velocity (u_y, u_r) at the interface under the total traction (f_n, f_t), and
+        named diagnostics.  Default: the flow solver's velocity; scenes with a constraint
+        (vesicles: an inextensible membrane's tension) override this."""
+        u_y, u_r = flow.velocity(geometry, operators, f_n, f_t)
+        return u_y, u_r, {}
 
     def node_velocity(self, geometry: Geometry, u_y: np.ndarray,
                       u_r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

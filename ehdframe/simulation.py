@@ -81,10 +81,13 @@ class Simulation:
         move = not self.frozen if need_velocity is None else need_velocity
         shape_rate = np.zeros(2 * geometry.n)
         u_n = u_t = zero
+        electric_rate = es.dstate_dt
         if move:
             f_n, f_t, extra = c.scene.interface_traction(geometry)
             fields.update(extra)
-            u_y, u_r = c.flow.velocity(geometry, operators, f_n + es.tau_n, f_t + es.tau_t)
+            u_y, u_r, extra = c.scene.interface_velocity(geometry, operators, c.flow,
+                                                          f_n + es.tau_n, f_t + es.tau_t)
+            fields.update(extra)
             u_n = u_y * geometry.n_y + u_r * geometry.n_r
             u_t = u_y * geometry.t_y + u_r * geometry.t_r
             if not self.frozen:
@@ -92,8 +95,13 @@ class Simulation:
                 if self.filtered:
                     v_y, v_r = self.filter_even @ v_y, self.filter_odd @ v_r
                 shape_rate = np.concatenate([v_y, v_r[1:-1]]) / self.t_h
+                v_t = (v_y * geometry.t_y + v_r * geometry.t_r) / self.t_h
+                extra_rate = c.electrostatics.transport(geometry, electric, u_n / self.t_h,
+                                                        u_t / self.t_h, v_t)
+                if extra_rate is not None:
+                    electric_rate = electric_rate + extra_rate
         fields.update(u_n=u_n / self.t_h, u_t=u_t / self.t_h, r=geometry.r, y=geometry.y)
-        rate = np.concatenate([shape_rate, es.dstate_dt.ravel()])
+        rate = np.concatenate([shape_rate, electric_rate.ravel()])
         return Evaluation(geometry, rate, fields)
 
     def rhs(self, t: float, state: np.ndarray) -> np.ndarray:
@@ -103,7 +111,8 @@ class Simulation:
     def _shape_rate(self, geometry, operators, tau_n, tau_t) -> np.ndarray:
         c = self.components
         f_n, f_t, _ = c.scene.interface_traction(geometry)
-        u_y, u_r = c.flow.velocity(geometry, operators, f_n + tau_n, f_t + tau_t)
+        u_y, u_r, _ = c.scene.interface_velocity(geometry, operators, c.flow, f_n + tau_n,
+                                                 f_t + tau_t)
         v_y, v_r = c.scene.node_velocity(geometry, u_y, u_r)
         if self.filtered:
             v_y, v_r = self.filter_even @ v_y, self.filter_odd @ v_r
