@@ -2,8 +2,10 @@
 
 Free charge q = E_n,e - eps_r E_n,i; charge conservation dq/dt = sigma_r E_n,i - E_n,e (time
 in units of t_e = eps_e eps0 / sigma_e).  With ``charge_relaxation: false`` the charge is
-quasi-static, sigma_r E_n,i = E_n,e.  With relaxation the charge is carried by the nodes;
-surface convection and dilation of the charge on a moving interface are not included yet.
+quasi-static, sigma_r E_n,i = E_n,e.  With relaxation on a moving interface the charge is
+also convected and diluted by the flow (surface conservation law, e.g. Stone 1990; Lanauze,
+Walker & Khair, J. Fluid Mech. 774, 2015); at nodes moving with tangential velocity v_t:
+    dq/dt = sigma_r E_n,i - E_n,e - (1/r) d(r q u_t)/ds - q (K_s + K_phi) u_n + v_t dq/ds.
 """
 
 from __future__ import annotations
@@ -24,6 +26,9 @@ class LeakyDielectricParams(Params):
     charge_relaxation: bool = Field(
         False, description="Integrate dq/dt = sigma_r E_n,i - E_n,e from an uncharged interface "
                            "(true) or use the quasi-static limit sigma_r E_n,i = E_n,e (false).")
+    charge_convection: bool = Field(
+        True, description="With charge_relaxation: convect and dilute the surface charge with "
+                          "the interfacial flow (false: the charge stays on the nodes).")
 
 
 class LeakyDielectric(ElectrostaticsModel):
@@ -51,6 +56,16 @@ class LeakyDielectric(ElectrostaticsModel):
         field = operators.transmission(p.eps_r).fields(flux_jump=charge)
         rate = p.sigma_r * field.e_n_in - field.e_n_out
         return pack_result(field, p.ca, p.eps_r, None, rate[None, :], charge=charge)
+
+
+    def transport(self, geometry, state, u_n, u_t, v_t):
+        p = self.params
+        if not (p.charge_relaxation and p.charge_convection):
+            return None
+        g, q = geometry, state[0]
+        flux = g.divide_by_r(g.spectral.d_even @ (g.r * q * u_t)) / g.metric
+        rate = -flux - q * 2.0 * g.mean_curvature * u_n + v_t * g.d_ds(q, "even")
+        return rate[None, :]
 
 
 @hookimpl
