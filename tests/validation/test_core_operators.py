@@ -168,3 +168,19 @@ def test_green_identities_on_spheroid(aspect):
         errors[n] = (e_in, e_out)
     assert errors[48][0] < 1e-10 and errors[48][1] < (1e-10 if aspect > 1 else 3e-8)
     assert errors[24][0] / errors[48][0] > 100 and errors[24][1] / errors[48][1] > 100
+
+
+@pytest.mark.xfail(strict=True, reason="library: TargetQuadrature default levels max(24, 5N/4) "
+                   "under-integrates density modes l > ~N/2 (S[P_31] off by 2.9e-2 at N = 32; "
+                   "1.3e-15 with levels = 4N), contrary to its docstring")
+def test_operators_exact_on_every_resolved_mode():
+    """quadrature.py promises the default levels integrate 'the highest resolved mode
+    (frequency N) of the density to ~1e-12': check S[P_l] and D[P_l] for every l < N."""
+    sp, g, op = _setup(32)
+    c = np.cos(sp.alpha)
+    worst = 0.0
+    for l in range(sp.n):
+        p = eval_legendre(l, c)
+        worst = max(worst, np.abs(op.laplace_single @ p - p / (2 * l + 1)).max(),
+                    np.abs(op.laplace_double @ p + p / (2 * (2 * l + 1))).max())
+    assert worst < 1e-10, worst
