@@ -23,7 +23,7 @@ from ehdframe.numerics.geometry import Geometry
 from ehdframe.numerics.quadrature import tanh_sinh
 from ehdframe.numerics.ring_kernels import RingPairs
 
-#: field points per block (memory ~ CHUNK * 4 (2 levels + 1) * 2N floats)
+#: field points per block (memory ~ CHUNK * (4 levels + 2) * N floats)
 CHUNK = 128
 
 
@@ -36,8 +36,9 @@ class FlowField:
         self.f_r = f_n * g.n_r + f_t * g.t_r
         #: tanh-sinh points per side and piece: 4 levels + 2 per field point in all
         self.levels = levels or max(64, 2 * g.n)
-        self._even = np.stack([g.y, g.r_a, self.f_y], axis=-1)
-        self._odd = np.stack([g.r, g.y_a, self.f_r], axis=-1)
+        # cosine / sine coefficients of (y, r_a, f_y, y_aa) and (r, y_a, f_r, r_aa)
+        self._series = TrigSeries(np.stack([g.y, g.r_a, self.f_y, g.y_aa]),
+                                  np.stack([g.r, g.y_a, self.f_r, g.r_aa]))
 
     @classmethod
     def from_surface_velocity(cls, geometry: Geometry, u_n, u_t, **kwargs) -> FlowField:
@@ -60,32 +61,44 @@ class FlowField:
         sol[cols] = np.linalg.lstsq(rows[:, cols], rhs, rcond=None)[0]
         return cls(g, sol[:n1], sol[n1:], **kwargs)
 
+    @classmethod
+    def from_snapshot(cls, snapshots, index: int = -1, **kwargs) -> FlowField:
+        """The flow of snapshot ``index`` of a run (a run directory or the dict of
+        :func:`ehdframe.io.read_snapshots`), from its shape and interface velocity (u_n, u_t)
+        by :meth:`from_surface_velocity`: velocities in the snapshot's units (time unit of the
+        scene), the pressure up to a constant inside."""
+        from ehdframe.io import read_snapshots
+        from ehdframe.numerics.spectral import SpectralMeridian
+
+        if not isinstance(snapshots, dict):
+            snapshots = read_snapshots(snapshots)
+        y, r = snapshots["y"][index], snapshots["r"][index]
+        geometry = Geometry(SpectralMeridian(len(y) - 1), y, r)
+        return cls.from_surface_velocity(geometry, snapshots["u_n"][index],
+                                         snapshots["u_t"][index], **kwargs)
+
     # -- nearest interface point ------------------------------------------------------------------
     def nearest(self, y0, r0) -> tuple[np.ndarray, np.ndarray]:
         """(alpha*, distance) of the nearest interface point to each field point (flat arrays)."""
-        g, sp = self.geometry, self.geometry.spectral
         y0, r0 = np.ravel(y0).astype(float), np.abs(np.ravel(r0)).astype(float)
-        fine = np.linspace(0.0, np.pi, 16 * g.n + 1)
-        yf, rf = sp.interpolation(fine, "even") @ g.y, sp.interpolation(fine, "odd") @ g.r
-        alpha = fine[np.argmin((yf - y0[:, None]) ** 2 + (rf - r0[:, None]) ** 2, axis=1)]
+        fine = np.linspace(0.0, np.pi, 16 * self.geometry.n + 1)
+        even, odd = self._series(fine)
+        dist2 = (even[0] - y0[:, None]) ** 2 + (odd[0] - r0[:, None]) ** 2
+        alpha = coarse = fine[np.argmin(dist2, axis=1)]
         step = fine[1]
-        coarse = alpha.copy()
-        for _ in range(8):  # Newton on (x - x0) . x' = 0
-            ie, io = sp.interpolation(alpha, "even"), sp.interpolation(alpha, "odd")
-            y, r, ya, ra = ie @ g.y, io @ g.r, io @ g.y_a, ie @ g.r_a
-            yaa, raa = ie @ g.y_aa, io @ g.r_aa
+        for _ in range(8):  # Newton on (x - x0) . x' = 0, kept within a step of the coarse one
+            (y, ra, _, yaa), (r, ya, _, raa) = self._series(alpha)
             grad = (y - y0) * ya + (r - r0) * ra
             hess = ya**2 + ra**2 + (y - y0) * yaa + (r - r0) * raa
             move = np.where(hess > 0, -grad / np.where(hess > 0, hess, 1.0), 0.0)
             alpha = np.clip(alpha + np.clip(move, -step, step), coarse - step, coarse + step)
             alpha = np.clip(alpha, 0.0, np.pi)
-        ie, io = sp.interpolation(alpha, "even"), sp.interpolation(alpha, "odd")
-        return alpha, np.hypot(ie @ g.y - y0, io @ g.r - r0)
+        even, odd = self._series(alpha)
+        return alpha, np.hypot(even[0] - y0, odd[0] - r0)
 
     # -- integration ------------------------------------------------------------------------------
     def _blocks(self, y0, r0):
-        """Per block of field points: (slice, flat y0, r0, pairs, dl-weighted f_y, f_r)."""
-        sp = self.geometry.spectral
+        """Per block of field points: (slice, ring pairs, f_y dl and f_r dl at the points)."""
         x, w, one_minus = tanh_sinh(self.levels)
         y0, r0 = np.ravel(y0).astype(float), np.abs(np.ravel(r0)).astype(float)
         split, _ = self.nearest(y0, r0)
@@ -94,13 +107,11 @@ class FlowField:
             a = split[sl, None]
             pts = np.concatenate([a - a * one_minus, a + (np.pi - a) * x], axis=1)
             wts = np.concatenate([a * w, (np.pi - a) * w], axis=1)
-            ve = sp.interpolation(pts, "even") @ self._even
-            vo = sp.interpolation(pts, "odd") @ self._odd
-            dl = wts * np.hypot(vo[..., 1], ve[..., 1])  # |x'| = hypot(y', r')
-            yy, rr = ve[..., 0], vo[..., 0]
+            (yy, ra, fy), (rr, ya, fr) = self._series(pts, rows=3)
+            dl = wts * np.hypot(ya, ra)  # |x'| dalpha
             pairs = RingPairs(np.broadcast_to(y0[sl, None], yy.shape),
                               np.broadcast_to(r0[sl, None], yy.shape), yy, rr)
-            yield sl, pairs, dl * ve[..., 2], dl * vo[..., 2]
+            yield sl, pairs, dl * fy, dl * fr
 
     def velocity(self, y, r) -> tuple[np.ndarray, np.ndarray]:
         """(u_y, u_r) at the field points (y, r) (any matching shapes; r >= 0)."""
@@ -124,42 +135,88 @@ class FlowField:
             p[sl] = np.sum(pi_y * fy + pi_r * fr, axis=1) / (8 * np.pi)
         return p.reshape(y.shape)
 
-    def streamfunction(self, y, r, n_gauss: int = 24) -> np.ndarray:
+    def streamfunction(self, y, r, n_gauss: int = 8, panel: float = 0.25) -> np.ndarray:
         """Stokes streamfunction psi(y, r) = Int_0^r r' u_y(y, r') dr' (u_y = psi_r / r,
-        u_r = -psi_y / r, psi = 0 on the axis), by Gauss-Legendre on the segments between the
-        interface crossings of the radial line (where u has a kink)."""
-        g, sp = self.geometry, self.geometry.spectral
+        u_r = -psi_y / r, psi = 0 on the axis).  Field points on the same line y = const (a
+        grid row) share one integration: the line is cut at the field points and where it
+        crosses the interface (u has a kink there), and every piece gets Gauss-Legendre panels
+        of at most ``panel`` in length with ``n_gauss`` points each."""
         y, r = np.broadcast_arrays(np.asarray(y, float), np.asarray(r, float))
-        fine = np.linspace(0.0, np.pi, 16 * g.n + 1)
-        yf = sp.interpolation(fine, "even") @ g.y
+        yv, rv = y.ravel(), np.abs(r.ravel())
+        lines, line_of = np.unique(yv, return_inverse=True)
+        c_line, c_r = self._crossings(lines)
+        owner = np.r_[np.arange(lines.size), c_line, line_of]  # breakpoints of every line
+        cuts = np.r_[np.zeros(lines.size), c_r, rv]
+        order = np.lexsort((cuts, owner))
+        owner, cuts = owner[order], cuts[order]
+        length = np.where(owner[1:] == owner[:-1], np.diff(cuts), 0.0)  # pieces of one line
+        n_pan = np.where(length > 0, np.ceil(length / panel), 0).astype(int)
+        piece = np.repeat(np.arange(length.size), n_pan)
+        k = np.arange(piece.size) - np.repeat(np.cumsum(n_pan) - n_pan, n_pan)
+        h = (length / np.maximum(n_pan, 1))[piece, None]
+        lo = cuts[:-1][piece, None] + k[:, None] * h
         xg, wg = np.polynomial.legendre.leggauss(n_gauss)
-        ys, rs, ws, owner = [], [], [], []
-        for k, (yk, rk) in enumerate(zip(y.ravel(), r.ravel())):
-            cuts = [0.0, *(c for c in _crossings(g, fine, yf, yk) if 0.0 < c < rk), rk]
-            for lo, hi in zip(cuts[:-1], cuts[1:]):
-                rq = 0.5 * (hi + lo) + 0.5 * (hi - lo) * xg
-                ys.append(np.full(n_gauss, yk)), rs.append(rq)
-                ws.append(0.5 * (hi - lo) * wg * rq), owner.append(np.full(n_gauss, k))
-        if not ys:
-            return np.zeros(y.shape)
-        u_y, _ = self.velocity(np.concatenate(ys), np.concatenate(rs))
-        psi = np.bincount(np.concatenate(owner), np.concatenate(ws) * u_y, minlength=y.size)
+        rq = lo + 0.5 * h * (1 + xg)
+        u_y, _ = self.velocity(np.broadcast_to(lines[owner[piece], None], rq.shape), rq)
+        integral = np.bincount(piece, (0.5 * h * wg * rq * u_y).sum(axis=1),
+                               minlength=length.size)
+        running = np.r_[0.0, np.cumsum(integral)]  # at each breakpoint, from the line start
+        psi_sorted = running - running[np.searchsorted(owner, owner)]
+        psi = np.empty(yv.size)
+        where = np.argsort(order)[lines.size + c_line.size:]  # the field points' breakpoints
+        psi[:] = psi_sorted[where]
         return psi.reshape(y.shape)
 
-
-def _crossings(g: Geometry, fine, yf, y0) -> list[float]:
-    """Radii where the meridian crosses the line y = y0 (bisection on the interpolant)."""
-    sp, out = g.spectral, []
-    sign = np.sign(yf - y0)
-    for i in np.flatnonzero(sign[:-1] * sign[1:] <= 0):
-        lo, hi = fine[i], fine[i + 1]
-        f_lo = yf[i] - y0
-        for _ in range(60):
+    def _crossings(self, y0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(field point index, radius) of every crossing of the meridian with the line
+        y = y0 (bisection on the interpolant, all crossings at once)."""
+        fine = np.linspace(0.0, np.pi, 16 * self.geometry.n + 1)
+        y_fine = self._series(fine, rows=1)[0][0]
+        sign = np.sign(y_fine[None, :] - y0[:, None])
+        owner, idx = np.nonzero(sign[:, :-1] * sign[:, 1:] <= 0)
+        lo, hi, f_lo = fine[idx], fine[idx + 1], y_fine[idx] - y0[owner]
+        for _ in range(50):
             mid = 0.5 * (lo + hi)
-            f_mid = float(sp.interpolation(mid, "even") @ g.y) - y0
-            lo, hi, f_lo = (mid, hi, f_mid) if f_lo * f_mid > 0 else (lo, mid, f_lo)
-        out.append(float(sp.interpolation(0.5 * (lo + hi), "odd") @ g.r))
-    return out
+            f_mid = self._series(mid, rows=1)[0][0] - y0[owner]
+            right = f_lo * f_mid > 0
+            lo, hi = np.where(right, mid, lo), np.where(right, hi, mid)
+            f_lo = np.where(right, f_mid, f_lo)
+        return owner, self._series(0.5 * (lo + hi), rows=1)[1][0]
+
+
+class TrigSeries:
+    """The spectral interpolants of even and odd nodal fields (rows of ``even``, ``odd``, N+1
+    columns) as their cosine series sum_0^N a_k cos(k alpha) and sine series
+    sum_1^(N-1) b_k sin(k alpha) (DCT-I / DST-I of the nodal values; identical to
+    :meth:`SpectralMeridian.interpolation`): O(N) per point."""
+
+    def __init__(self, even: np.ndarray, odd: np.ndarray):
+        n = even.shape[-1] - 1
+        j = np.arange(n + 1)
+        weights = np.full(n + 1, 2.0 / n)
+        weights[[0, -1]] = 1.0 / n
+        self.a = (even * weights) @ np.cos(np.outer(j, j) * np.pi / n)  # (fields, k)
+        self.a[:, [0, -1]] *= 0.5
+        self.b = (2.0 / n) * odd[:, 1:-1] @ np.sin(np.outer(j[1:-1], j[1:-1]) * np.pi / n)
+
+    def __call__(self, alpha, rows: int | None = None):
+        """(even values, odd values), each (fields,) + alpha.shape (the first ``rows`` fields
+        only if given): sum a_k T_k(x) and sin(alpha) sum b_k U_(k-1)(x), x = cos(alpha), with
+        T_k and U_k from their three-term recurrences."""
+        alpha = np.asarray(alpha, dtype=float)
+        a, b = self.a[:rows], self.b[:rows]
+        x = np.cos(alpha).ravel()
+        cheb = np.empty((max(a.shape[1], b.shape[1] + 1), x.size))
+        cheb[0], cheb[1] = 1.0, x
+        for k in range(2, len(cheb)):
+            cheb[k] = 2 * x * cheb[k - 1] - cheb[k - 2]
+        even = a @ cheb[: a.shape[1]]
+        cheb[1] = 2 * x  # now U_k
+        for k in range(2, b.shape[1]):
+            cheb[k] = 2 * x * cheb[k - 1] - cheb[k - 2]
+        odd = (b @ cheb[: b.shape[1]]) * np.sin(alpha).ravel()
+        shape = (len(a),) + alpha.shape
+        return even.reshape(shape), odd.reshape(shape)
 
 
 def _pressure_kernel(pairs: RingPairs) -> tuple[np.ndarray, np.ndarray]:
