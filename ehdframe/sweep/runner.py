@@ -325,7 +325,7 @@ def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | Non
             with dask.config.set({"distributed.scheduler.allowed-failures": 0,
                                   "distributed.scheduler.worker-saturation": 1.0}):
                 cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                       dashboard_address=None)
+                                       dashboard_address=":0")  # any free port
             client = Client(cluster)
         token = uuid.uuid4().hex[:8]
         for task in tasks:
