@@ -15,6 +15,7 @@ the next sweep run tries that point again.
 
 from __future__ import annotations
 
+import copy
 import csv
 import importlib.util
 import io
@@ -54,7 +55,7 @@ STATUS_COLUMNS = ("status", "message")
 TEST_CRASH_ENV = "EHDFRAME_TEST_SWEEP_CRASH_INDEX"
 
 
-# -- the task ----------------------------------------------------------------------------------------
+# -- the task --------------------------------------------------------------------------------------
 def run_point(task: dict) -> dict:
     """Run one sweep point in this process and return its summary (JSON-safe).
 
@@ -70,7 +71,7 @@ def run_point(task: dict) -> dict:
         (run_dir / stale).unlink(missing_ok=True)
     _test_only_crash_hook(task["index"])
     try:
-        cfg = validate_config(json.loads(json.dumps(task["config"])))
+        cfg = validate_config(copy.deepcopy(task["config"]))
         components, resolved = resolve(cfg)
         _allow_runs_off_the_main_thread()
         from ehdframe.simulation import run_simulation  # lazy: heavy numerics
@@ -122,7 +123,7 @@ def _allow_runs_off_the_main_thread() -> None:
         runner_module.signal = _MainThreadOnlySignal()
 
 
-# -- resume --------------------------------------------------------------------------------------------
+# -- resume ----------------------------------------------------------------------------------------
 def _read_json(path: Path) -> Any:
     try:
         return json.loads(path.read_text(encoding="utf-8"))
@@ -157,7 +158,7 @@ def previous_result(point: RunPoint, retry_failed: bool = False) -> tuple[dict |
     return summary, f"done ({status})"
 
 
-# -- results -------------------------------------------------------------------------------------------
+# -- results ---------------------------------------------------------------------------------------
 def _as_exception(result: Any) -> BaseException:
     """The exception of a failed future as yielded by ``as_completed(with_results=True,
     raise_errors=False)``: the exception itself, or (type, exception, traceback)."""
@@ -264,7 +265,7 @@ def _arrow_column(pa, values: list) -> Any:
                      for v in values], type=pa.string())
 
 
-# -- executors -----------------------------------------------------------------------------------------
+# -- executors -------------------------------------------------------------------------------------
 def dask_available() -> bool:
     return all(importlib.util.find_spec(m) is not None for m in ("dask", "distributed"))
 
@@ -351,7 +352,7 @@ def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | Non
             cluster.close()
 
 
-# -- the sweep -----------------------------------------------------------------------------------------
+# -- the sweep -------------------------------------------------------------------------------------
 @dataclass
 class SweepOutcome:
     """What a sweep did: per-point status, which points ran / were reused."""

@@ -43,7 +43,7 @@ KNOWN_BUGS = ((RecursionError, ""), (TypeError, "unhashable type"),
 #: path, naming "<unicode string>" instead of the file
 KNOWN_BAD_LINE = re.compile(r'^  in "<unicode string>", position \d+$')
 
-# -- what the schema and the registry offer (introspected: the schema keeps growing) -------------------
+# -- what the schema and the registry offer (introspected: the schema keeps growing) ---------------
 SECTIONS = {name: info.annotation for name, info in RunConfig.model_fields.items()
             if isinstance(info.annotation, type) and issubclass(info.annotation, BaseModel)}
 FIELDS = {name: list(model.model_fields) for name, model in SECTIONS.items()}
@@ -176,7 +176,7 @@ overrides = st.one_of(
              max_size=3))
 
 
-# -- the checks ------------------------------------------------------------------------------------------
+# -- the checks ------------------------------------------------------------------------------------
 #: a ConfigError line starts with where the problem is: a config path (possibly empty for an
 #: empty key), the file (with line:column), or ``--set 'key=value'``
 LINE = re.compile(r"^(--set .*?|[^\s].*?|): ")
@@ -269,7 +269,7 @@ def test_binary_files(workdir, data):
     check_validate(path, [])
 
 
-# -- a few real runs of valid random drop configs ------------------------------------------------------
+# -- a few real runs of valid random drop configs --------------------------------------------------
 @st.composite
 def drop_configs(draw):
     model = draw(st.sampled_from(["none", "perfect_dielectric", "leaky_dielectric", "sem",
@@ -314,7 +314,7 @@ def test_random_valid_drop_runs(workdir, cfg):
         assert all(math.isfinite(v) for v in volume)
 
 
-# -- known bugs in ehdframe.config.loading (reported; flip to plain tests once fixed) -------------------
+# -- known bugs in ehdframe.config.loading (reported; flip to plain tests once fixed) --------------
 @pytest.mark.xfail(strict=True, reason="BUG: deeply nested YAML raises RecursionError out of "
                    "parse_yaml (only yaml.YAMLError is caught)")
 def test_bug_deep_nesting(tmp_path):

@@ -36,7 +36,7 @@ def cmd(*argv):
     return sweep_cmd.main(sweep_cmd.build_parser().parse_args([str(a) for a in argv]))
 
 
-# -- expansion ---------------------------------------------------------------------------------------
+# -- expansion -------------------------------------------------------------------------------------
 def test_grid_expands_in_key_order_last_fastest(tmp_path):
     path = write_sweep(tmp_path, {"grid": {"field.ca": [0.05, 0.1], "field.sigma_r": [0.5, 3.0],
                                            "geometry.n": [8]}})
@@ -85,7 +85,7 @@ def test_names_are_safe_unique_and_bounded(tmp_path):
     assert sweep.points[0].name == "0000_field.ca=0.1_flow.ca=0.0"
 
 
-# -- validation errors -------------------------------------------------------------------------------
+# -- validation errors -----------------------------------------------------------------------------
 @pytest.mark.parametrize("body, message", [
     ({}, "exactly one of grid"),
     ({"grid": {"field.ca": [0.1]}, "list": [{}]}, "exactly one of grid"),
@@ -163,7 +163,7 @@ def test_dask_missing_falls_back_to_local(tmp_path, monkeypatch, capsys):
     assert read_results(tmp_path / "scan")[0]["status"] == "completed"
 
 
-# -- local executor: results and resume ---------------------------------------------------------------
+# -- local executor: results and resume ------------------------------------------------------------
 def test_local_sweep_results_and_resume(tmp_path, capsys):
     path = write_sweep(tmp_path, {"grid": {"field.ca": [0.1, 0.3], "field.sigma_r": [0.5, 3.0]}})
     out = tmp_path / "out"
@@ -253,7 +253,7 @@ def test_run_point_off_the_main_thread(tmp_path, monkeypatch):
     assert result["status"] == "completed", result.get("message")
 
 
-# -- dask: a worker killed mid-sweep -----------------------------------------------------------------
+# -- dask: a worker killed mid-sweep ---------------------------------------------------------------
 def test_dask_sweep_survives_a_killed_worker_and_resumes(tmp_path, monkeypatch):
     pytest.importorskip("distributed")
     path = write_sweep(tmp_path, {"grid": {"field.ca": [0.05, 0.1, 0.2, 0.3],
