@@ -1,4 +1,4 @@
-"""Command line: ``ehdframe run | validate | plugins | plot``.
+"""Command line: ``ehdframe run | validate | plugins | plot | export | sweep``.
 
 Exit codes: 0 run completed or steady (or command succeeded); 1 run ended in breakup, failure
 or interruption; 2 user error (bad config, unknown plugin, unreadable file, bad usage);
@@ -8,6 +8,7 @@ or interruption; 2 user error (bad config, unknown plugin, unreadable file, bad 
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 from pathlib import Path
 from typing import Any
@@ -114,6 +115,10 @@ def cmd_plot(args: argparse.Namespace) -> int:
     return 0
 
 
+#: verbs implemented in ehdframe/commands/<name>.py (HELP, add_arguments(parser), main(args))
+EXTERNAL_COMMANDS = ("export", "sweep")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="ehdframe", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=ehdframe.__version__)
@@ -139,6 +144,11 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument("-o", "--output", help="output file (.png, .pdf or .svg; default "
                       "RUN/KIND.png)")
     plot.set_defaults(func=cmd_plot)
+    for name in EXTERNAL_COMMANDS:  # verbs living in their own modules
+        module = importlib.import_module(f"ehdframe.commands.{name}")
+        cmd = sub.add_parser(name, help=module.HELP)
+        module.add_arguments(cmd)
+        cmd.set_defaults(func=module.main)
     return parser
 
 
@@ -157,6 +167,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         _err("interrupted")
         return 130
+    except BrokenPipeError:  # e.g. `ehdframe validate FILE | head`
+        sys.stderr.close()
+        return 0
     except NumericalFailure as exc:
         _err(f"{exc.status}: {exc}")
         return 1
