@@ -43,7 +43,11 @@ class Geometry:
 
     @cached_property
     def curvature_phi(self) -> np.ndarray:
-        return self.divide_by_r(self.n_r, parity="odd")
+        """n_r / r; at the poles, where the surface is umbilic, K_phi = K_s (the L'Hopital limit
+        n_r'/r' converges more slowly: n_r is not band-limited)."""
+        k_phi = self.divide_by_r(self.n_r, parity="odd")
+        k_phi[[0, -1]] = self.curvature_s[[0, -1]]
+        return k_phi
 
     @cached_property
     def mean_curvature(self) -> np.ndarray:
@@ -106,9 +110,15 @@ class Geometry:
         return float(inner.min())
 
 
-def initial_shape(spectral: SpectralMeridian, kind: str = "sphere", aspect: float = 1.0):
+def initial_shape(spectral: SpectralMeridian, kind: str = "sphere", aspect: float = 1.0,
+                  reduced_volume: float = 1.0):
     """Unit-volume-radius sphere or spheroid of axis ratio ``aspect`` (along y over equatorial
-    diameter) with the same volume as the unit sphere; nodes at equal polar angle."""
+    diameter) with the same volume as the unit sphere; nodes at equal polar angle.  A
+    ``reduced_volume`` v < 1 selects the prolate spheroid of that v (numerics/reduced_volume.py)."""
+    if reduced_volume != 1.0:
+        from ehdframe.numerics.reduced_volume import prolate_aspect
+
+        aspect = prolate_aspect(reduced_volume)
     a = spectral.alpha
     if kind == "sphere" or aspect == 1.0:
         return Geometry(spectral, np.cos(a), np.sin(a))

@@ -41,13 +41,16 @@ class TargetQuadrature:
     interpolation matrices from nodal values to those points for even and odd fields."""
 
     spectral: SpectralMeridian
-    #: tanh-sinh points per half-interval side; None: max(24, 5 N / 4), enough to integrate the
-    #: highest resolved mode (frequency N) of the density to ~1e-12
+    #: tanh-sinh points per half-interval side; None: 2 N (>= 24) up to N = 96, then 5 N / 4
+    #: (memory: the interpolation tensors hold 2 (N+1)^2 (4 levels + 2) numbers).  With 2 N the
+    #: density modes up to N/2 are integrated to ~1e-13 and the transmission system's
+    #: condition number stays ~3 N; with 5 N / 4 the top modes lose accuracy (S[P_{N/2}] ~1e-9)
     levels: int | None = None
 
     def __post_init__(self):
         if self.levels is None:
-            self.levels = max(24, (5 * self.spectral.n) // 4)
+            n = self.spectral.n
+            self.levels = max(24, 2 * n) if n <= 96 else (5 * n) // 4
         alpha = self.spectral.alpha
         x, w, one_minus = tanh_sinh(self.levels)
         lo = alpha.copy()

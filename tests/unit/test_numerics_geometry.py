@@ -81,7 +81,9 @@ def test_spheroid_closed_forms(aspect):
 
 
 def test_spheroid_curvature_converges_spectrally():
-    """Curvature error falls faster than any power: at least x100 per doubling from 16 to 32."""
+    """y = a cos(alpha), r = b sin(alpha) are trigonometric polynomials of degree 1, so the
+    spectral curvatures are exact up to rounding (which grows like N^2 eps) at every N,
+    the poles included (K_phi = K_s there)."""
     aspect = 2.0
     ref = spheroid_closed_forms(aspect)
     a, b = ref["a"], ref["b"]
@@ -91,7 +93,7 @@ def test_spheroid_curvature_converges_spectrally():
         g = initial_shape(sp, "spheroid", aspect)
         jac = np.sqrt(a**2 * np.sin(sp.alpha) ** 2 + b**2 * np.cos(sp.alpha) ** 2)
         errors.append(np.abs(g.mean_curvature - 0.5 * (a * b / jac**3 + a / (b * jac))).max())
-    assert errors[1] / errors[2] > 1e3 and errors[0] / errors[1] > 30, errors
+    assert max(errors) < 5e-12, errors
 
 
 def test_integrals_and_derivatives_on_sphere():
@@ -114,9 +116,6 @@ def test_translated_sphere_centroid_and_invariants():
     assert np.abs(g.mean_curvature - 0.5).max() < 1e-12
 
 
-@pytest.mark.xfail(strict=True, reason="library: K_phi at the poles is n_r'/r' from a spectral "
-                   "derivative of the non-band-limited n_r (error 1.7e-3 at N = 16, aspect 2); "
-                   "at a pole K_phi = K_s, which is exact to 1e-13")
 def test_pole_curvatures_equal_at_coarse_resolution():
     """At a pole of a smooth axisymmetric surface the principal curvatures coincide, and the
     closed form K = a/b^2 (spheroid, pole of the axis a): demand 1e-10 at N = 16."""

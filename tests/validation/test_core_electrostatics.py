@@ -230,8 +230,6 @@ def test_charge_relaxation_on_frozen_sphere(tmp_path, sigma_r, eps_r, method, rt
     assert np.ptp(ts["dd"]) == 0.0 and np.ptp(ts["volume"]) == 0.0
 
 
-@pytest.mark.xfail(strict=True, reason="library: default quadrature levels (5N/4) leave a 6.4e-7 "
-                   "error at the poles of an aspect-2 spheroid at N = 32 (1.5e-9 with levels = 2N)")
 def test_spheroid_aspect2_at_n32():
     """Aspect-2 spheroid, sigma_r = 0.1, N = 32: E_n,in against the depolarisation solution to
     1e-8 (achieved with TargetQuadrature(levels=2N): 1.5e-9)."""
