@@ -41,8 +41,19 @@ def _load(args: argparse.Namespace) -> tuple[Any, Any, dict]:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    if args.resume:
+        if args.file or args.set or args.output:
+            _err("--resume RUN takes no FILE, -o or --set: the run's config.yaml is used")
+            return 2
+        args.file = str(Path(args.resume) / "config.yaml")
+        if not Path(args.file).is_file():
+            _err(f"--resume: {args.resume!r} is not a run directory (no config.yaml)")
+            return 2
+    elif not args.file:
+        _err("run: give a config FILE (or --resume RUN)")
+        return 2
     cfg, components, resolved = _load(args)
-    outdir = Path(cfg.output.dir)
+    outdir = Path(args.resume) if args.resume else Path(cfg.output.dir)
     try:
         outdir.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -51,7 +62,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         return 2
     from ehdframe.simulation import run_simulation  # lazy: heavy numerics
 
-    summary = run_simulation(cfg, components, resolved, outdir, quiet=args.quiet)
+    summary = run_simulation(cfg, components, resolved, outdir, quiet=args.quiet,
+                             resume=bool(args.resume))
     status = summary.get("status", "failed")
     if not args.quiet:
         t_final, steps = summary.get("t_final"), summary.get("steps")
@@ -126,7 +138,9 @@ def build_parser() -> argparse.ArgumentParser:
     overrides = dict(action="append", default=[], metavar="KEY.PATH=VALUE",
                      help="override a config value (YAML syntax), repeatable")
     run = sub.add_parser("run", help="run a simulation from a YAML config")
-    run.add_argument("file", help="YAML run configuration")
+    run.add_argument("file", nargs="?", help="YAML run configuration")
+    run.add_argument("--resume", metavar="RUN", help="continue an interrupted run from its "
+                     "checkpoint (RUN/checkpoint.pkl), with its own config.yaml")
     run.add_argument("-o", "--output", help="run directory (overrides output.dir)")
     run.add_argument("--set", **overrides)
     run.add_argument("--quiet", action="store_true", help="no progress output")

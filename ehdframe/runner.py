@@ -1,18 +1,23 @@
 """The time loop: scipy.integrate step by step, snapshots at exact output times (dense
-output), failure and interrupt handling.  Every result written so far is kept whatever ends
-the run: the time series is flushed per step and snapshots are rewritten atomically."""
+output), failure and interrupt handling, checkpoints.  Every result written so far is kept
+whatever ends the run: the time series is flushed per step, snapshots and checkpoints are
+rewritten atomically.  SIGINT/SIGTERM finish the current step, write a checkpoint and end with
+status ``interrupted`` (a second SIGINT stops at once); ``resume=True`` continues from the
+checkpoint and reproduces the uninterrupted run."""
 
 from __future__ import annotations
 
 import logging
 import signal
 import sys
+import threading
 import time
 
 import numpy as np
 from scipy import integrate
 
-from ehdframe.errors import NumericalFailure
+from ehdframe.errors import ConfigError, NumericalFailure
+from ehdframe.io import checkpoint
 from ehdframe.io.writer import RunWriter
 
 log = logging.getLogger("ehdframe")
@@ -21,13 +26,33 @@ log = logging.getLogger("ehdframe")
 class Runner:
     """Drives a :class:`~ehdframe.simulation.Simulation` and writes its run directory."""
 
-    def __init__(self, simulation, cfg, resolved: dict, outdir, quiet: bool = False):
-        self.sim, self.cfg, self.quiet = simulation, cfg, quiet
-        self.writer = RunWriter(outdir)
-        self.writer.write_config(resolved)
+    def __init__(self, simulation, cfg, resolved: dict, outdir, quiet: bool = False,
+                 resume: bool = False):
+        self.sim, self.cfg, self.quiet, self.outdir = simulation, cfg, quiet, outdir
         self.stats = {"dd_max": -np.inf, "t_dd_max": 0.0, "dd_min": np.inf, "t_dd_min": 0.0}
         self.evaluations = 0
         self.jacobians = 0
+        self.stop_requested = False
+        self.saved = None
+        if resume:
+            try:
+                self.saved = checkpoint.load(outdir)
+            except (OSError, ValueError, EOFError) as exc:
+                raise ConfigError(f"--resume: no usable checkpoint in {str(outdir)!r} ({exc})") from None
+            self.writer = RunWriter(outdir, resume_at=self.saved["runner"]["t"])
+        else:
+            self.writer = RunWriter(outdir)
+            self.writer.write_config(resolved)
+
+    def _request_stop(self, signum, frame):
+        if self.stop_requested and signum == signal.SIGINT:
+            raise KeyboardInterrupt
+        self.stop_requested = True
+
+    def _save_checkpoint(self, solver, steps, outputs, wall):
+        state = {"t": solver.t, "steps": steps, "outputs": list(outputs), "stats": self.stats,
+                 "evaluations": self.evaluations, "jacobians": self.jacobians, "wall": wall}
+        checkpoint.save(self.outdir, state, solver)
 
     def _rhs(self, t, state):
         self.evaluations += 1
@@ -82,12 +107,27 @@ class Runner:
         status, message = "completed", f"reached t_end = {t_end:g}"
         if dyn.t_end == "steady":
             status, message = "failed", f"no steady state before t_max = {t_end:g}"
-        previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+        main_thread = threading.current_thread() is threading.main_thread()
+        handlers = ({sig: signal.signal(sig, self._request_stop)
+                     for sig in (signal.SIGINT, signal.SIGTERM)} if main_thread else {})
         try:
-            self._record(0.0, state, snapshot=True)
-            outputs = list(np.arange(every, t_end, every)) + [t_end]
             solver = self._make_solver(state)
+            if self.saved is None:
+                self._record(0.0, state, snapshot=True)
+                outputs = list(np.arange(every, t_end, every)) + [t_end]
+            else:
+                saved = self.saved["runner"]
+                checkpoint.restore_solver(solver, self.saved["solver"])
+                t, state, steps, outputs = solver.t, solver.y, saved["steps"], saved["outputs"]
+                self.stats, self.evaluations = saved["stats"], saved["evaluations"]
+                self.jacobians = saved["jacobians"]
+                wall0 -= saved["wall"]
             while solver.status == "running":
+                if self.stop_requested:
+                    self._save_checkpoint(solver, steps, outputs, time.perf_counter() - wall0)
+                    status, message = "interrupted", (f"interrupted at t = {t:.6g}; continue "
+                                                      f"with ehdframe run --resume")
+                    break
                 if steps >= dyn.max_steps:
                     status, message = "failed", f"max_steps = {dyn.max_steps} reached at t = {t:.6g}"
                     break
@@ -107,6 +147,8 @@ class Runner:
                     self._record(t_out, state if t_out == t else dense(t_out), snapshot=True)
                 if dense is None:
                     self._record(t, state, snapshot=False)
+                elif solver.status == "running":
+                    self._save_checkpoint(solver, steps, outputs, time.perf_counter() - wall0)
                 self._progress(t, t - t_old, steps, wall0)
                 if steady_tol > 0 and np.abs(rate).max() < steady_tol:
                     status = "steady"
@@ -116,9 +158,10 @@ class Runner:
         except NumericalFailure as exc:
             status, message = exc.status, str(exc)
         except KeyboardInterrupt:
-            status, message = "interrupted", f"interrupted at t = {t:.6g}"
+            status, message = "interrupted", f"interrupted at t = {t:.6g} (no checkpoint of this step)"
         finally:
-            signal.signal(signal.SIGTERM, previous)
+            for sig, handler in handlers.items():
+                signal.signal(sig, handler)
         return self._finish(status, message, t, state, steps, wall0)
 
     def _finish(self, status, message, t, state, steps, wall0) -> dict:
@@ -168,6 +211,3 @@ class ExplicitEuler:
         (t0, y0), t1, y1 = self._prev, self.t, self.y
         return lambda t: y0 + (t - t0) / max(t1 - t0, 1e-300) * (y1 - y0)
 
-
-def _raise_interrupt(signum, frame):
-    raise KeyboardInterrupt

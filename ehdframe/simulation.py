@@ -40,7 +40,8 @@ class Simulation:
             self.quadrature = PanelQuadrature(self.spectral)
         else:
             self.quadrature = TargetQuadrature(self.spectral, num.quadrature_levels)
-        self.reference = initial_shape(self.spectral, cfg.geometry.initial, cfg.geometry.aspect)
+        self.reference = initial_shape(self.spectral, cfg.geometry.initial, cfg.geometry.aspect,
+                                       cfg.geometry.reduced_volume)
         self.t_h = cfg.fluid.t_h
         self.frozen = cfg.dynamics.frozen_shape
         c = components
@@ -180,8 +181,11 @@ class Simulation:
                                    "breakup")
 
 
-def run_simulation(cfg, components, resolved: dict, outdir, quiet: bool = False) -> dict:
-    """Run a config to t_end (or steady state / failure) writing the run directory."""
+def run_simulation(cfg, components, resolved: dict, outdir, quiet: bool = False,
+                   resume: bool = False) -> dict:
+    """Run a config to t_end (or steady state / failure) writing the run directory; with
+    ``resume`` continue from the run directory's checkpoint."""
     from ehdframe.runner import Runner
 
-    return Runner(Simulation(cfg, components), cfg, resolved, outdir, quiet=quiet).run()
+    return Runner(Simulation(cfg, components), cfg, resolved, outdir, quiet=quiet,
+                  resume=resume).run()

@@ -56,12 +56,33 @@ def atomic_write(path: Path, write: Callable[[IO[bytes]], None]) -> None:
 class RunWriter:
     """Writes the output files of one run into ``outdir`` (created if needed)."""
 
-    def __init__(self, outdir: str | Path):
+    def __init__(self, outdir: str | Path, resume_at: float | None = None):
         self.outdir = Path(outdir)
         self.outdir.mkdir(parents=True, exist_ok=True)
         self._csv: IO[str] | None = None
         self._columns: tuple[str, ...] = ()
         self._snapshots: list[dict[str, np.ndarray]] = []
+        if resume_at is not None:
+            self._truncate(resume_at)
+
+    def _truncate(self, t: float) -> None:
+        """Resume: keep the rows and snapshots up to time t (written before the checkpoint)."""
+        snaps = self.outdir / "snapshots.npz"
+        if snaps.exists():
+            with np.load(snaps) as data:
+                keep = data["t"] <= t
+                arrays = {k: data[k][keep] for k in data.files}
+            self._snapshots = [{k: arrays[k][i] for k in arrays} for i in range(int(keep.sum()))]
+            atomic_write(snaps, lambda f: np.savez(f, **arrays))
+        series = self.outdir / "timeseries.csv"
+        if series.exists():
+            lines = series.read_text(encoding="utf-8").splitlines()
+            header = lines[0]
+            rows = [r for r in lines[1:] if _row_time(r, len(header.split(","))) <= t]
+            text = "\n".join([header, *rows]) + "\n"
+            atomic_write(series, lambda f: f.write(text.encode()))
+            self._columns = tuple(header.split(","))
+            self._csv = open(series, "a", newline="", encoding="utf-8")
 
     def write_config(self, resolved: dict) -> None:
         """``config.yaml``: the resolved configuration (loadable again by ``ehdframe run``)."""
@@ -121,6 +142,15 @@ class RunWriter:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def _row_time(row: str, columns: int) -> float:
+    """Time of a timeseries line; +inf for a line cut short (e.g. by kill -9)."""
+    cells = row.split(",")
+    try:
+        return float(cells[0]) if len(cells) == columns else np.inf
+    except ValueError:
+        return np.inf
 
 
 def _cell(value: Any) -> Any:
