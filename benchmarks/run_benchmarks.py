@@ -1,0 +1,156 @@
+"""Run time against error, side by side in one run; writes docs/performance.md.
+
+    python benchmarks/run_benchmarks.py [--quick]
+
+(a) static-sphere electrostatics: error of the surface field of a dielectric sphere in a
+    uniform field (closed form) against N, for the spectral quadrature and the paper's
+    16-point Gauss panels, with the assembly + solve time;
+(b) the canonical paper case (Skalak, Ca = 0.25, sigma_r = 0.1, C_m = 50, kappa_b = 0.001,
+    t_H = 1, capacitor model) to t = 3000: error max_t |DD(t) - DD_ref(t)| at the snapshot
+    times against the `reference` preset, wall time and peak memory, for the `default` preset
+    and variants, and for the `paper` preset (explicit Euler, dt = 0.01, 60 intervals, Gauss
+    panels).  The paper preset costs the same per step at every t, so it is run over
+    t in [0, T_paper] and its wall time extrapolated linearly to t = 3000 (stated as such).
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "benchmarks" / "results"
+CANON = ROOT / "configs" / "paper" / "canonical_skalak_sr0.1.yaml"
+
+
+def sphere_electrostatics():
+    from ehdframe.numerics.geometry import initial_shape
+    from ehdframe.numerics.operators import BoundaryOperators
+    from ehdframe.numerics.quadrature import PanelQuadrature, TargetQuadrature
+    from ehdframe.numerics.spectral import SpectralMeridian
+
+    rows = []
+    for label, quad_cls, ns in (("spectral (tanh-sinh)", TargetQuadrature, (8, 16, 32, 48, 64)),
+                                ("paper (16-pt Gauss panels)", PanelQuadrature, (16, 32, 60))):
+        for n in ns:
+            sp = SpectralMeridian(n)
+            quad = quad_cls(sp)
+            quad.interp_even, quad.interp_odd  # built once per N, not per step
+            geometry = initial_shape(sp)
+            t0 = time.perf_counter()
+            ops = BoundaryOperators(geometry, quad)
+            errors = []
+            for eps_r in (0.2, 3.0, 10.0):
+                field = ops.transmission(eps_r).fields()
+                exact = 3.0 / (eps_r + 2.0) * np.cos(sp.alpha)
+                errors.append(np.abs(field.e_n_in - exact).max())
+            wall = (time.perf_counter() - t0) / 3
+            rows.append((label, n, max(errors), wall))
+    return rows
+
+
+def run_case(name, overrides, t_end=None):
+    out = OUT / name
+    args = [sys.executable, str(ROOT / "benchmarks" / "_one_run.py"), str(CANON), str(out),
+            *overrides]
+    if t_end is not None:
+        args.append(f"dynamics.t_end={t_end}")
+    proc = subprocess.run(args, capture_output=True, text=True, check=True,
+                          env={"EHDFRAME_NO_ENTRYPOINTS": "1", "PATH": "/usr/bin:/bin"})
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def dd_at_snapshots(run_dir):
+    from ehdframe.io.writer import read_snapshots
+    from ehdframe.numerics.geometry import Geometry
+    from ehdframe.numerics.spectral import SpectralMeridian
+
+    snaps = read_snapshots(run_dir)
+    sp = SpectralMeridian(snaps["r"].shape[1] - 1)
+    dd = [Geometry(sp, y, r).deformation for y, r in zip(snaps["y"], snaps["r"])]
+    return snaps["t"], np.array(dd)
+
+
+def canonical(quick: bool):
+    every = ["output.every=25.0"]
+    cases = {
+        "reference": ["numerics.preset=reference", "geometry.n=64", "dynamics.rtol=1e-9",
+                      "dynamics.atol=1e-12"],
+        "default": [],
+        "default_n24": ["geometry.n=24"],
+        "default_rtol1e-5": ["dynamics.rtol=1e-5", "dynamics.atol=1e-8"],
+        "default_rtol1e-7": ["dynamics.rtol=1e-7", "dynamics.atol=1e-10"],
+        "default_fd_jacobian": ["numerics.jacobian=finite_difference"],
+    }
+    if quick:
+        cases = {k: cases[k] for k in ("reference", "default")}
+    results = {}
+    for name, over in cases.items():
+        results[name] = run_case(name, over + every)
+        print(name, results[name]["wall_s"], flush=True)
+    t_paper = 10.0 if quick else 30.0
+    paper_over = ["numerics.preset=paper", "geometry.n=60", "dynamics.method=Euler",
+                  "dynamics.dt=0.01", "output.every=1.0"]
+    results["paper"] = run_case("paper", paper_over, t_end=t_paper)
+    ref_short = run_case("reference_short", cases["reference"] + ["output.every=1.0"],
+                         t_end=t_paper)
+    t_ref, dd_ref = dd_at_snapshots(OUT / "reference")
+    rows = []
+    for name, summary in results.items():
+        if name == "paper":
+            t_s, dd_s = dd_at_snapshots(OUT / "paper")
+            t_r, dd_r = dd_at_snapshots(OUT / "reference_short")
+            err = float(np.abs(dd_s - np.interp(t_s, t_r, dd_r)).max())
+            wall_3000 = summary["wall_s"] * 3000.0 / t_paper
+            rows.append((name, err, wall_3000, summary, f"extrapolated from t = {t_paper:g}"
+                         f" ({summary['wall_s']:.1f} s), error over [0, {t_paper:g}]"))
+            continue
+        t_s, dd_s = dd_at_snapshots(OUT / name)
+        err = float(np.abs(dd_s - np.interp(t_s, t_ref, dd_ref)).max())
+        rows.append((name, err, summary["wall_s"], summary, ""))
+    return rows, ref_short
+
+
+def write_report(sphere_rows, canon_rows, command):
+    lines = ["# Performance: run time against error", "",
+             f"Reproduce with `{command}` (results in `benchmarks/results/`). Numbers below "
+             "were measured in one run on this 2-core machine; other processes may have "
+             "shared it, so read ratios, not absolute times.", "",
+             "## (a) Static sphere in a uniform field (perfect dielectric, eps_r = 0.2, 3, 10)",
+             "", "| quadrature | N | max error of E_n,in | assembly + solve (s) |",
+             "|---|---|---|---|"]
+    lines += [f"| {q} | {n} | {e:.2e} | {w:.4f} |" for q, n, e, w in sphere_rows]
+    lines += ["", "## (b) Canonical paper case to t = 3000", "",
+              "Error: max over the snapshot times (every 25) of |DD - DD_reference|.", "",
+              "| configuration | error | wall (s) | steps | RHS evals | peak RSS (MB) | note |",
+              "|---|---|---|---|---|---|---|"]
+    for name, err, wall, s, note in canon_rows:
+        lines.append(f"| {name} | {err:.2e} | {wall:.1f} | {s['steps']} | "
+                     f"{s.get('rhs_evaluations', '')} | {s['peak_rss_mb']:.0f} | {note} |")
+    default = next(r for r in canon_rows if r[0] == "default")
+    paper = next(r for r in canon_rows if r[0] == "paper")
+    lines += ["", f"Speed-up of `default` over `paper` (paper extrapolated): "
+              f"{paper[2] / default[2]:.0f}x; error default {default[1]:.1e} vs paper "
+              f"{paper[1]:.1e} (paper's over its shorter window)."]
+    (ROOT / "docs" / "performance.md").write_text("\n".join(lines) + "\n")
+
+
+def main():
+    quick = "--quick" in sys.argv
+    OUT.mkdir(parents=True, exist_ok=True)
+    sphere_rows = sphere_electrostatics()
+    for row in sphere_rows:
+        print(row, flush=True)
+    canon_rows, _ = canonical(quick)
+    write_report(sphere_rows, canon_rows, "python benchmarks/run_benchmarks.py" +
+                 (" --quick" if quick else ""))
+    print((ROOT / "docs" / "performance.md").read_text())
+
+
+if __name__ == "__main__":
+    main()
