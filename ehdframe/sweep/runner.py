@@ -301,11 +301,14 @@ def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | Non
              connect_timeout: float = 30.0) -> Iterator[tuple[int, dict]]:
     """Submit one :func:`run_point` per task (retries=0) and yield results as they finish.
 
+    At most as many tasks are in flight as the cluster has worker threads (refilled as tasks
+    finish): each worker holds only the run it is executing, so a dying worker takes no other
+    run with it, and a task is only sent after the previous one's result was collected.
     Embedded cluster unless ``scheduler``: ``LocalCluster(n_workers, threads_per_worker=1,
     processes=True)`` with ``allowed-failures: 0`` (a task whose worker dies is failed at once,
-    not re-run on the next worker) and ``worker-saturation: 1.0`` (a worker holds only the task
-    it is running, so a dying worker takes no queued task with it).  On an existing cluster
-    the scheduler's own settings apply (default: a task is retried on up to 3 dying workers).
+    not re-run on the next worker, which it would kill too) and ``worker-saturation: 1.0``.
+    On an existing cluster the scheduler's own settings apply (default: a task is retried on
+    up to 3 dying workers).
     """
     import dask
     from distributed import Client, LocalCluster, as_completed
@@ -329,14 +332,25 @@ def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | Non
                                        dashboard_address=":0")  # any free port
             client = Client(cluster)
         token = uuid.uuid4().hex[:8]
-        for task in tasks:
-            future = client.submit(run_point, task, key=f"ehdframe-run-{task['index']}-{token}",
-                                   pure=False, retries=0)
-            futures[future] = task
-        for future, result in as_completed(list(futures), with_results=True,
-                                           raise_errors=False):
+        todo = iter(tasks)
+        done = as_completed(with_results=True, raise_errors=False)
+
+        def refill() -> None:
+            window = max(1, sum(client.nthreads().values()))
+            while len(futures) < window:
+                task = next(todo, None)
+                if task is None:
+                    return
+                future = client.submit(run_point, task, pure=False, retries=0,
+                                       key=f"ehdframe-run-{task['index']}-{token}")
+                futures[future] = task
+                done.add(future)
+
+        refill()
+        for future, result in done:
             task = futures.pop(future)
             future.release()
+            refill()
             if not isinstance(result, dict):
                 result = _failure(_as_exception(result))
             yield task["index"], result
