@@ -63,12 +63,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _dry_run(sweep) -> int:
-    from ehdframe.sweep.runner import previous_result
+    from ehdframe.sweep.runner import previous_result, resumable
 
     todo = 0
     for point in sweep.points:
         summary, why = previous_result(point)
         todo += summary is None
+        if summary is None and resumable(point):
+            why += "; continues from its checkpoint"
         print(f"{'done' if summary is not None else 'run '}  runs/{point.name}"
               + ("" if summary is not None else f"  ({why})"))
     print(f"{len(sweep.points)} runs, {todo} to run -> {sweep.outdir}")

@@ -8,7 +8,8 @@ scheduler (``--scheduler ADDRESS``) take the same code path.  ``results.csv`` (a
 
 Resume: a point whose run directory holds a ``summary.json`` with a final status (completed,
 steady, breakup, failed) and a ``config.yaml`` equal to the point's resolved config is not run
-again.  A worker that dies (crash, ``os._exit``, OOM kill) gives its run the status ``failed``
+again; an unfinished one (interrupted, or no summary) with a checkpoint continues from it.
+A worker that dies (crash, ``os._exit``, OOM kill) gives its run the status ``failed``
 ("worker died ...") in the results, never stops the sweep, and writes no summary.json, so
 the next sweep run tries that point again.
 """
@@ -22,9 +23,7 @@ import io
 import json
 import math
 import os
-import signal
 import sys
-import threading
 import time
 import traceback
 import uuid
@@ -45,6 +44,8 @@ FINAL_STATUSES = ("completed", "steady", "breakup", "failed")
 PENDING = "pending"
 WORKER_DIED = "worker died"
 RESULTS_CSV, RESULTS_PARQUET = "results.csv", "results.parquet"
+#: the run's checkpoint (ehdframe.io.checkpoint.FILENAME)
+CHECKPOINT = "checkpoint.pkl"
 #: results columns before the varied parameters / after them (then the other summary keys)
 LEAD_COLUMNS = ("index", "run_dir")
 STATUS_COLUMNS = ("status", "message")
@@ -59,24 +60,38 @@ TEST_CRASH_ENV = "EHDFRAME_TEST_SWEEP_CRASH_INDEX"
 def run_point(task: dict) -> dict:
     """Run one sweep point in this process and return its summary (JSON-safe).
 
-    ``task``: ``{"index": int, "run_dir": str, "config": mapping}`` (``config`` validated by
-    the client; validated and resolved again here, in the worker's own plugin registry).
-    An exception gives a ``failed`` summary (written to summary.json, traceback to error.log).
+    ``task``: ``{"index": int, "run_dir": str, "config": mapping, "resume": bool}``
+    (``config`` validated by the client; validated and resolved again here, in the worker's
+    own plugin registry).  ``resume``: continue from the run directory's checkpoint (a fresh
+    run if it is unusable).  An exception gives a ``failed`` summary (written to
+    summary.json, traceback to error.log).
     """
     from ehdframe.config import resolve, validate_config
 
     run_dir = Path(task["run_dir"])
     run_dir.mkdir(parents=True, exist_ok=True)
-    for stale in ("summary.json", "error.log"):  # a crash must not leave an old verdict
+    # a crash must not leave an old verdict behind
+    for stale in ("summary.json", "error.log", "resume.log"):
         (run_dir / stale).unlink(missing_ok=True)
     _test_only_crash_hook(task["index"])
     try:
         cfg = validate_config(copy.deepcopy(task["config"]))
-        components, resolved = resolve(cfg)
-        _allow_runs_off_the_main_thread()
         from ehdframe.simulation import run_simulation  # lazy: heavy numerics
 
-        summary = run_simulation(cfg, components, resolved, run_dir, quiet=True)
+        summary = None
+        if task.get("resume"):
+            components, resolved = resolve(cfg)
+            try:
+                summary = run_simulation(cfg, components, resolved, run_dir, quiet=True,
+                                         resume=True)
+            except Exception:  # noqa: BLE001 - unusable checkpoint (or a failed resume)
+                (run_dir / "resume.log").write_text(
+                    "the checkpoint could not be resumed; the run started over\n"
+                    + traceback.format_exc(), encoding="utf-8")
+                summary = None
+        if summary is None:
+            components, resolved = resolve(cfg)
+            summary = run_simulation(cfg, components, resolved, run_dir, quiet=True)
     except Exception as exc:  # noqa: BLE001 - any error is this run's failure, not the sweep's
         status = exc.status if isinstance(exc, NumericalFailure) else "failed"
         kind = "config error" if isinstance(exc, ConfigError) else "error"
@@ -94,33 +109,6 @@ def _test_only_crash_hook(index: int) -> None:
     value = os.environ.get(TEST_CRASH_ENV)
     if value is not None and value.strip() == str(index):
         os._exit(86)
-
-
-class _MainThreadOnlySignal:
-    """The ``signal`` module, except that ``signal.signal`` off the main thread is a no-op.
-
-    ``ehdframe.runner.Runner.run`` installs a SIGTERM handler with ``signal.signal``, which
-    raises ValueError outside the main thread -- and dask runs tasks in a worker thread pool.
-    """
-
-    def __getattr__(self, name: str) -> Any:
-        return getattr(signal, name)
-
-    @staticmethod
-    def signal(signum, handler):
-        if threading.current_thread() is threading.main_thread():
-            return signal.signal(signum, handler)
-        return signal.getsignal(signum)
-
-
-def _allow_runs_off_the_main_thread() -> None:
-    """Workaround (reported, not fixed here): let Runner.run work in a worker thread."""
-    if threading.current_thread() is threading.main_thread():
-        return
-    import ehdframe.runner as runner_module
-
-    if getattr(runner_module, "signal", None) is signal:
-        runner_module.signal = _MainThreadOnlySignal()
 
 
 # -- resume ----------------------------------------------------------------------------------------
@@ -156,6 +144,22 @@ def previous_result(point: RunPoint, retry_failed: bool = False) -> tuple[dict |
     if _comparable(plain(config)) != _comparable(point.resolved):
         return None, "config changed"
     return summary, f"done ({status})"
+
+
+def resumable(point: RunPoint) -> bool:
+    """Whether an unfinished earlier run of this point can continue from its checkpoint: a
+    checkpoint, no summary or an ``interrupted`` one (e.g. Ctrl-C, a dead worker), and the
+    same config."""
+    if not (point.run_dir / CHECKPOINT).is_file():
+        return False
+    summary = _read_json(point.run_dir / "summary.json")
+    if isinstance(summary, dict) and summary.get("status") != "interrupted":
+        return False
+    try:
+        config = yaml.safe_load((point.run_dir / "config.yaml").read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError):
+        return False
+    return _comparable(plain(config)) == _comparable(point.resolved)
 
 
 # -- results ---------------------------------------------------------------------------------------
@@ -417,9 +421,11 @@ def run_sweep(sweep: Sweep, executor: str | None = None, workers: int | None = N
             outcome.skipped.append(point.index)
         else:
             tasks.append({"index": point.index, "run_dir": str(point.run_dir),
-                          "config": point.config})
+                          "config": point.config, "resume": resumable(point)})
     total = len(sweep.points)
-    say(f"sweep: {total} runs, {len(outcome.skipped)} already done, {len(tasks)} to run "
+    resumed = sum(t["resume"] for t in tasks)
+    say(f"sweep: {total} runs, {len(outcome.skipped)} already done, {len(tasks)} to run"
+        + (f" ({resumed} from their checkpoints)" if resumed else "") + " "
         f"({kind}" + (f" on {scheduler}" if scheduler else "") + f") -> {sweep.outdir}")
     interval = write_interval if write_interval is not None else (5.0 if total > 1000 else 0.0)
     results.write()

@@ -236,13 +236,8 @@ def test_run_point_failures_are_run_results(tmp_path, monkeypatch):
     assert "RuntimeError: library bug" in (point.run_dir / "error.log").read_text()
 
 
-def test_run_point_off_the_main_thread(tmp_path, monkeypatch):
-    """dask runs tasks in worker threads; Runner.run's signal.signal must not break them."""
-    import signal
-
-    import ehdframe.runner
-
-    monkeypatch.setattr(ehdframe.runner, "signal", signal)  # restored after the test
+def test_run_point_off_the_main_thread(tmp_path):
+    """dask runs tasks in worker threads: Runner.run must not need the main thread."""
     sweep = build_sweep({"base": dict(TINY), "list": [{}]}, tmp_path / "out")
     point = sweep.points[0]
     task = {"index": 0, "run_dir": str(point.run_dir), "config": point.config}
@@ -251,6 +246,61 @@ def test_run_point_off_the_main_thread(tmp_path, monkeypatch):
     thread.start()
     thread.join(60)
     assert result["status"] == "completed", result.get("message")
+
+
+def test_unfinished_runs_continue_from_their_checkpoint(tmp_path, monkeypatch):
+    import signal
+
+    import ehdframe.simulation
+
+    base = dict(TINY, dynamics={"t_end": 1.0}, output={"every": 0.25})
+    data = {"base": base, "list": [{"field.ca": 0.2}]}
+    reference = build_sweep(data, tmp_path / "ref")
+    sweep_runner.run_sweep(reference, executor="local")
+    expected = json.loads((reference.points[0].run_dir / "summary.json").read_text())
+    # interrupt the run part-way (as Ctrl-C does): it stops with a checkpoint
+    rhs, calls = ehdframe.simulation.Simulation.rhs, []
+
+    def interrupting_rhs(self, t, state):
+        calls.append(t)
+        if len(calls) == 12:
+            signal.raise_signal(signal.SIGINT)
+        return rhs(self, t, state)
+
+    monkeypatch.setattr(ehdframe.simulation.Simulation, "rhs", interrupting_rhs)
+    sweep = build_sweep(data, tmp_path / "out")
+    with pytest.raises(KeyboardInterrupt):
+        sweep_runner.run_sweep(sweep, executor="local")
+    point = sweep.points[0]
+    first = json.loads((point.run_dir / "summary.json").read_text())
+    assert first["status"] == "interrupted" and first["t_final"] < 1.0
+    assert read_results(tmp_path / "out")[0]["status"] == "interrupted"
+    assert sweep_runner.resumable(point)
+    monkeypatch.setattr(ehdframe.simulation.Simulation, "rhs", rhs)
+    outcome = sweep_runner.run_sweep(build_sweep(data, tmp_path / "out"), executor="local")
+    assert outcome.ran == [0] and outcome.ok
+    final = json.loads((point.run_dir / "summary.json").read_text())
+    assert final["steps"] == expected["steps"]
+    assert final["dd_final"] == pytest.approx(expected["dd_final"], rel=1e-9, abs=1e-14)
+    assert not sweep_runner.resumable(point)  # finished
+
+
+def test_unusable_checkpoint_starts_over(tmp_path, monkeypatch):
+    import ehdframe.simulation
+
+    sweep = build_sweep({"base": dict(TINY), "list": [{}]}, tmp_path / "out")
+    point = sweep.points[0]
+    point.run_dir.mkdir(parents=True)
+    (point.run_dir / "config.yaml").write_text(yaml.safe_dump(point.resolved))
+    (point.run_dir / "checkpoint.pkl").write_bytes(b"not a pickle")
+    assert sweep_runner.resumable(point)
+    calls = []
+    run = ehdframe.simulation.run_simulation
+    monkeypatch.setattr(ehdframe.simulation, "run_simulation",
+                        lambda *a, **k: calls.append(k.get("resume")) or run(*a, **k))
+    outcome = sweep_runner.run_sweep(sweep, executor="local")
+    assert calls == [True, None] and outcome.ok
+    assert "started over" in (point.run_dir / "resume.log").read_text()
 
 
 # -- dask: a worker killed mid-sweep ---------------------------------------------------------------
