@@ -51,18 +51,21 @@ def solve_steady(sim: Simulation, state0: np.ndarray | None = None,
                         count[0], geometry.deformation)
 
 
-def set_capillary_number(sim: Simulation, ca: float) -> None:
-    """Change the electric capillary number of a simulation's electrostatics model."""
-    model = sim.components.electrostatics
+def set_capillary_number(sim: Simulation, ca: float, component: str = "electrostatics") -> None:
+    """Change the capillary number ``ca`` of a component's parameters: the electric Ca
+    (``electrostatics``) or the imposed flow's (``flow``)."""
+    model = getattr(sim.components, component)
     model.params = model.params.model_copy(update={"ca": float(ca)})
 
 
-def continuation(sim: Simulation, ca_values, tol: float = 1e-11) -> list[tuple[float, SteadyResult]]:
-    """Steady states along increasing Ca, each from the previous one; stops at the first
-    failure (a fold or breakup of the branch), which is returned as the last entry."""
+def continuation(sim: Simulation, ca_values, tol: float = 1e-11,
+                 component: str = "electrostatics") -> list[tuple[float, SteadyResult]]:
+    """Steady states along increasing Ca (of ``component``, see set_capillary_number), each
+    from the previous one; stops at the first failure (a fold or breakup of the branch), which
+    is returned as the last entry."""
     out, state = [], None
     for ca in ca_values:
-        set_capillary_number(sim, ca)
+        set_capillary_number(sim, ca, component)
         result = solve_steady(sim, state, tol)
         out.append((float(ca), result))
         if not result.success:
