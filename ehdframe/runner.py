@@ -17,6 +17,7 @@ import numpy as np
 from scipy import integrate
 
 from ehdframe.errors import ConfigError, NumericalFailure
+from ehdframe.config.units import charge_relaxation_time
 from ehdframe.io import checkpoint
 from ehdframe.io.writer import RunWriter
 
@@ -34,6 +35,8 @@ class Runner:
         self.jacobians = 0
         self.stop_requested = False
         self.saved = None
+        # SI input: times also reported in seconds (t_e = eps_out eps0 / sigma_out)
+        self.time_unit = charge_relaxation_time(cfg.units) if cfg.units is not None else None
         if resume:
             try:
                 self.saved = checkpoint.load(outdir)
@@ -74,8 +77,11 @@ class Runner:
             self.stats.update(dd_max=dd, t_dd_max=t)
         if dd < self.stats["dd_min"]:
             self.stats.update(dd_min=dd, t_dd_min=t)
-        self.writer.append_row({"t": t, "dd": dd, "volume": geometry.volume,
-                                "area": geometry.area, "centroid_y": geometry.centroid_y})
+        row = {"t": t, "dd": dd, "volume": geometry.volume, "area": geometry.area,
+               "centroid_y": geometry.centroid_y}
+        if self.time_unit is not None:
+            row["t_s"] = t * self.time_unit
+        self.writer.append_row(row)
 
     @property
     def horizon(self) -> float:
@@ -171,6 +177,10 @@ class Runner:
                    "wall_s": time.perf_counter() - wall0, "dd_final": geometry.deformation,
                    **self.stats, "volume_drift": (geometry.volume - volume0) / volume0,
                    "rhs_evaluations": self.evaluations, "jacobians": self.jacobians}
+        if self.time_unit is not None:
+            summary.update(time_unit_s=self.time_unit, t_final_s=t * self.time_unit,
+                           t_dd_max_s=self.stats["t_dd_max"] * self.time_unit,
+                           t_dd_min_s=self.stats["t_dd_min"] * self.time_unit)
         self.writer.write_summary(summary)
         self.writer.close()
         if not self.quiet:

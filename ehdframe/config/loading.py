@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import typing
+
 import math
 import re
 from collections.abc import Iterable, Sequence
@@ -110,7 +112,9 @@ def _field_at(model: type[BaseModel] | None, loc: Sequence) -> tuple[type | None
         info = model.model_fields[key]
         if i < len(loc) - 1:
             ann = info.annotation
-            model = ann if isinstance(ann, type) and issubclass(ann, BaseModel) else None
+            options = typing.get_args(ann) or (ann,)  # X | None: look inside the union
+            models = [a for a in options if isinstance(a, type) and issubclass(a, BaseModel)]
+            model = models[0] if models else None
     return model, info
 
 
@@ -145,6 +149,9 @@ def format_validation_error(exc: ValidationError, model: type[BaseModel] | None 
         path = head or ".".join(p for p in [prefix, *loc] if p)
         owner, info = _field_at(model, err["loc"])
         kind, msg = err["type"], err["msg"]
+        if not loc:  # a model-level check: its message names the keys itself
+            lines.append(msg.removeprefix("Value error, "))
+            continue
         if kind == "extra_forbidden":
             keys = ", ".join(owner.model_fields) if owner else "(none)"
             lines.append(f"{path}: unknown key; allowed keys: {keys}")

@@ -14,6 +14,7 @@ from pydantic import (BaseModel, ConfigDict, Field, ValidationInfo, field_valida
                       model_validator)
 
 from ehdframe.config.presets import apply_preset
+from ehdframe.config.units import UnitsConfig, apply_units
 
 #: A finite float (NaN and +-inf rejected).
 Finite = Annotated[float, Field(allow_inf_nan=False)]
@@ -52,6 +53,23 @@ class GeometryConfig(Section):
     def _aspect_needs_spheroid(cls, v: float, info: ValidationInfo) -> float:
         if v != 1.0 and info.data.get("initial", "sphere") == "sphere":
             raise ValueError("aspect != 1 requires initial: spheroid")
+        return v
+
+    reduced_volume: float = spec(
+        1.0, "Reduced volume v = 3 V / (4 pi R_A^3), R_A the area-equivalent radius: the "
+        "initial shape is the prolate spheroid of this v (its aspect found by root-finding; "
+        "lengths still scaled by the volume-equivalent radius, so the area is "
+        "4 pi v^(-2/3)); dimensionless; only with initial: spheroid, instead of aspect.",
+        "0.5 < reduced_volume <= 1; != 1 requires initial: spheroid and aspect: 1", gt=0.5,
+        le=1.0, allow_inf_nan=False)
+
+    @field_validator("reduced_volume")
+    @classmethod
+    def _reduced_volume_needs_spheroid(cls, v: float, info: ValidationInfo) -> float:
+        if v != 1.0 and info.data.get("initial", "sphere") == "sphere":
+            raise ValueError("reduced_volume != 1 requires initial: spheroid")
+        if v != 1.0 and info.data.get("aspect", 1.0) != 1.0:
+            raise ValueError("give either aspect or reduced_volume, not both")
         return v
 
 
@@ -204,7 +222,13 @@ class RunConfig(Section):
     numerics: NumericsConfig = spec(NumericsConfig, "Discretisation and presets.", "a mapping")
     output: OutputConfig = spec(OutputConfig, "Outputs.", "a mapping")
 
+    units: UnitsConfig | None = Field(
+        None, description="Optional SI inputs from which field.ca, field.sigma_r, field.eps_r, "
+        "fluid.viscosity_ratio, fluid.t_h (and field.c_m, field.g_m, bending.kappa_b when "
+        "given) are computed (ehdframe.config.units); those keys must then not be set. "
+        "Allowed: a mapping or null.")
+
     @model_validator(mode="before")
     @classmethod
     def _fill_preset(cls, data: Any) -> Any:
-        return apply_preset(data)
+        return apply_units(apply_preset(data))

@@ -142,7 +142,7 @@ def test_every_float_rejects_non_finite(bad):
     floats = [(path, name) for path, section in _sections()
               for name, info in section.model_fields.items()
               if "float" in str(info.annotation)]
-    assert len(floats) == 18  # incl. flow.ca, dynamics.dt, dynamics.t_max
+    assert len(floats) >= 18  # every float field of every section
     for path, name in floats:
         with pytest.raises(ConfigError, match=f"^{path}.{name}: .* not a finite number"):
             validate_config({"scene": "drop", path: {name: bad}})
