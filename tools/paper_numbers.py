@@ -39,6 +39,11 @@ def case(**changes):
 
 
 def run(name, cfg, out: Path):
+    done = out / name / "summary.json"
+    if done.exists():  # rerunning the script skips finished cases
+        summary = json.loads(done.read_text())
+        if summary.get("status") in ("completed", "steady", "breakup", "failed"):
+            return summary, read_timeseries(out / name)
     config = validate_config(cfg)
     components, resolved = resolve(config)
     summary = run_simulation(config, components, resolved, out / name, quiet=True)
