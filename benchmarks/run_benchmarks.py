@@ -15,6 +15,7 @@
 
 from __future__ import annotations
 
+import ehdframe  # noqa: F401  (first: sets single-threaded BLAS before numpy loads)
 import json
 import subprocess
 import sys
@@ -52,6 +53,60 @@ def sphere_electrostatics():
             wall = (time.perf_counter() - t0) / 3
             rows.append((label, n, max(errors), wall))
     return rows
+
+
+def skip_costs(repeats: int = 20):
+    """Right-hand-side cost of scene variants: what each optional piece adds."""
+    from ehdframe.config import resolve, validate_config
+    from ehdframe.simulation import Simulation
+
+    base = {"scene": "capsule", "geometry": {"n": 32},
+            "field": {"model": "capacitor", "ca": 0.25, "sigma_r": 0.1},
+            "membrane": {"law": "skalak"}, "bending": {"model": "helfrich", "kappa_b": 1e-3}}
+    variants = {
+        "capsule, capacitor field, bending, lambda = 1 (canonical)": {},
+        "no field (field.model none)": {"field": {"model": "none"}},
+        "no bending (bending.model none)": {"bending": {"model": "none"}},
+        "viscosity ratio 2 (double layer assembled)": {"fluid": {"viscosity_ratio": 2.0}},
+        "frozen shape (no flow solve)": {"dynamics": {"frozen_shape": True}},
+        "drop, no field": {"scene": "drop", "field": {"model": "none"},
+                           "bending": {"model": "none"}},
+    }
+    rows = []
+    for label, change in variants.items():
+        cfg = validate_config({**base, **change})
+        sim = Simulation(cfg, resolve(cfg)[0])
+        state = sim.initial_state()
+        state[: sim.spectral.n + 1] *= 1.0 + 0.05 * np.cos(2 * sim.spectral.alpha)  # deformed
+        sim.rhs(0.0, state)
+        t0 = time.perf_counter()
+        for _ in range(repeats):
+            sim.rhs(0.0, state)
+        rows.append((label, (time.perf_counter() - t0) / repeats))
+    return rows
+
+
+def profile_rhs():
+    """Where the time of one canonical right-hand side goes (cProfile, cumulative)."""
+    import cProfile
+    import io
+    import pstats
+
+    from ehdframe.config import load_config, resolve
+    from ehdframe.simulation import Simulation
+
+    cfg = load_config(CANON)
+    sim = Simulation(cfg, resolve(cfg)[0])
+    state = sim.initial_state()
+    sim.rhs(0.0, state)
+    prof = cProfile.Profile()
+    prof.enable()
+    for _ in range(20):
+        sim.rhs(0.0, state)
+    prof.disable()
+    buf = io.StringIO()
+    pstats.Stats(prof, stream=buf).sort_stats("tottime").print_stats(8)
+    return buf.getvalue()
 
 
 def run_case(name, overrides, t_end=None):
@@ -116,7 +171,7 @@ def canonical(quick: bool):
     return rows, ref_short
 
 
-def write_report(sphere_rows, canon_rows, command):
+def write_report(sphere_rows, canon_rows, command, skip_rows=(), profile=""):
     lines = ["# Performance: run time against error", "",
              f"Reproduce with `{command}` (results in `benchmarks/results/`). Numbers below "
              "were measured in one run on this 2-core machine; other processes may have "
@@ -137,6 +192,11 @@ def write_report(sphere_rows, canon_rows, command):
     lines += ["", f"Speed-up of `default` over `paper` (paper extrapolated): "
               f"{paper[2] / default[2]:.0f}x; error default {default[1]:.1e} vs paper "
               f"{paper[1]:.1e} (paper's over its shorter window)."]
+    lines += ["", "## (c) What each optional piece costs (one right-hand side, N = 32)", "",
+              "| scene | time per RHS (ms) |", "|---|---|"]
+    lines += [f"| {label} | {1e3 * t:.2f} |" for label, t in skip_rows]
+    lines += ["", "## (d) Where the time of a canonical right-hand side goes", "",
+              "```", profile.strip(), "```"]
     (ROOT / "docs" / "performance.md").write_text("\n".join(lines) + "\n")
 
 
@@ -146,9 +206,13 @@ def main():
     sphere_rows = sphere_electrostatics()
     for row in sphere_rows:
         print(row, flush=True)
+    skip_rows = skip_costs()
+    for row in skip_rows:
+        print(row, flush=True)
+    profile = profile_rhs()
     canon_rows, _ = canonical(quick)
     write_report(sphere_rows, canon_rows, "python benchmarks/run_benchmarks.py" +
-                 (" --quick" if quick else ""))
+                 (" --quick" if quick else ""), skip_rows, profile)
     print((ROOT / "docs" / "performance.md").read_text())
 
 

@@ -108,13 +108,18 @@ class RingPairs:
         return out
 
     def _far_parts(self):
-        """Far-from-axis values: yh, r, r0, P, d^2, K, E restricted to those pairs."""
-        f = self._far
-        return self.yh[f], self.r[f], self.r0[f], np.sqrt(self.p2[f]), self.d2[f], self.K, self.E
+        """Far-from-axis values: yh, r, r0, P, d^2, K, E restricted to those pairs (cached)."""
+        if "_far_cache" not in self.__dict__:
+            f = self._far
+            self._far_cache = (self.yh[f], self.r[f], self.r0[f], np.sqrt(self.p2[f]),
+                               self.d2[f], self.K, self.E)
+        return self._far_cache
 
     def _near_parts(self):
-        na = self.near_axis
-        return self.yh[na], self.r[na], self.r0[na]
+        if "_near_cache" not in self.__dict__:
+            na = self.near_axis
+            self._near_cache = (self.yh[na], self.r[na], self.r0[na])
+        return self._near_cache
 
     # -- kernels -----------------------------------------------------------------------------
     # In the far branch the closed forms are rearranged so that no two terms of size 1/d^2
