@@ -1,0 +1,143 @@
+"""Conservation in capsule runs: zero net force on the interface, volume.
+
+Force-free: in Stokes flow with no external body force the total traction the interface
+exerts on the fluids, Int (f_el + f_E + f_b) dS, vanishes.  Each part does on its own: the
+elastic traction is the surface divergence of the membrane stress and the bending traction the
+variation of a translation-invariant energy (both integrate to zero over a closed surface), and
+the Maxwell traction is the jump of the Maxwell stress, whose integral is the force on the
+capsule's charges in the uniform far field: zero for an electrically neutral capsule.  The
+force is assembled from the snapshot fields: the geometry from (y, r), f_el from the tension
+fields (the scene's ``elastic_traction``), f_b from the Helfrich model, f_E = (tau_n, tau_t);
+y-component Int (f_n n_y + f_t t_y) dS with the spectral surface quadrature.
+
+* Full runs (fore-aft symmetric: sphere in a uniform field) -- the y-force vanishes by symmetry,
+  so this checks symmetry preservation and the snapshot contract (Skalak + Helfrich, SEM and
+  capacitor, N = 24, t = 150, DD = 0.098; measured max over snapshots: elastic 9.4e-14,
+  Maxwell 2.7e-13, bending 2.5e-14, total 3.4e-13; bound 1e-10).
+* Asymmetric (function level, reference sphere, initial egg r = 1 + 0.05 P2 + 0.06 P3,
+  sigma_r = 3, eps_r = 2, C_m = 5, Ca = 0.3, Skalak + Helfrich kappa_b = 1e-3, integrated with
+  solve_ivp to t = 40): SEM, N = 32: |F_el|, |F_E|, |F_b| <= 1.3e-11, total <= 9.2e-12 at
+  t = 0, 1, 5, 10, 20, 40 (elastic 1.3e-11, Maxwell 2.1e-12, bending 3.1e-12; N = 16: 2.8e-6,
+  N = 24: 7.9e-9 -- spectral convergence; bound 1e-10 at N = 32).
+* BUG (capacitor model, strict xfail): on the same asymmetric capsule the free charge is not
+  conserved, Q = Int q dS = -9.1e-4 at t = 1 (from Q(0) = 0; converged in N: same at 24 and
+  32), and the Maxwell traction then carries exactly the Coulomb force Ca Q E0
+  (F_E = -2.720e-4 = Ca Q).  The model advances q at material points without the surface
+  dilatation term (d(q dA)/dt = (sigma_r E_n,in - E_n,out) dA needs -q div_s u in dq/dt;
+  capacitor.py says "the shape's own rate of change is left out ..., as in the paper"), so
+  stretching creates net charge; the discrete field is consistent (Int E_n,in dS = 1e-11,
+  Int E_n,out dS = Q), and Q obeys dQ/dt = -Q + Int q div_s u dS to 7 digits (finite
+  difference of Q(t) vs the velocity's surface dilatation, t = 0.5, 1, 1.5).  Symmetric runs
+  hide it (q odd, Q = 0 by symmetry) but the local charge density there is still off by
+  O(q x area strain).  With the term added (tried in memory, library untouched) Q stays
+  <= 7e-9 and this test passes.
+* Volume drift of a run at default tolerances (BDF rtol 1e-6): Skalak, Helfrich 1e-3, SEM,
+  Ca = 0.2, sigma_r = 1, N = 24, t = 150 (DD = 0.098): max over the time series 2.6e-7 (SEM),
+  2.8e-7 (capacitor), final 8.1e-8 (bound 1e-6); the small-Ca and relaxation tests check it at
+  tight tolerances (<= 1e-9 and <= 6.2e-8).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+from scipy.special import eval_legendre
+
+from _runs import build_simulation, capsule_config, run_dir
+from ehdframe.models.bending.helfrich import Helfrich, HelfrichParams
+from ehdframe.models.scenes.capsule import elastic_traction
+from ehdframe.numerics.geometry import Geometry
+from ehdframe.numerics.spectral import SpectralMeridian
+
+KAPPA = 1e-3
+BENDING = {"model": "helfrich", "kappa_b": KAPPA}
+
+
+def force_y(g, f_n, f_t):
+    return g.integrate(f_n * g.n_y + f_t * g.t_y)
+
+
+def force_parts(g, fields):
+    """y-forces (elastic, Maxwell, bending, total) and a scale Int |f_y| dS."""
+    e_n, e_t = elastic_traction(g, fields["tension_s"], fields["tension_phi"])
+    b_n, b_t = Helfrich(HelfrichParams(kappa_b=KAPPA)).traction(g)
+    m_n, m_t = fields["tau_n"], fields["tau_t"]
+    parts = {"elastic": force_y(g, e_n, e_t), "maxwell": force_y(g, m_n, m_t),
+             "bending": force_y(g, b_n, b_t),
+             "total": force_y(g, e_n + m_n + b_n, e_t + m_t + b_t)}
+    scale = g.integrate(np.abs((e_n + m_n) * g.n_y + (e_t + m_t) * g.t_y))
+    return parts, scale
+
+
+@pytest.fixture(scope="module")
+def symmetric_runs(tmp_path_factory):
+    base = tmp_path_factory.mktemp("capsule_force")
+    out = {}
+    for model in ("sem", "capacitor"):
+        data = capsule_config({"model": model, "ca": 0.2, "sigma_r": 1.0, "eps_r": 1.0,
+                               "c_m": 50.0, "g_m": 0.0},
+                              n=24, law="skalak", params={"C": 1.0}, bending=BENDING,
+                              dynamics={"t_end": 150.0}, every=15.0)
+        out[model] = run_dir(data, base / model)
+    return out
+
+
+@pytest.mark.parametrize("model", ["sem", "capacitor"])
+def test_symmetric_run_is_force_free_at_every_snapshot(symmetric_runs, model):
+    summary, _, snaps, _ = symmetric_runs[model]
+    assert summary["status"] == "completed"
+    sp = SpectralMeridian(24)
+    scales = []
+    for k in range(len(snaps["t"])):
+        g = Geometry(sp, snaps["y"][k], snaps["r"][k])
+        parts, scale = force_parts(g, {key: snaps[key][k] for key in snaps})
+        assert max(abs(v) for v in parts.values()) < 1e-10, (snaps["t"][k], parts)
+        scales.append(scale)
+    assert max(scales) > 0.5  # the tractions themselves are O(1)
+    assert summary["dd_final"] > 0.05  # a real deformation
+
+
+def test_volume_drift_at_default_tolerances(symmetric_runs):
+    for model, (summary, ts, _, _) in symmetric_runs.items():
+        drift = np.abs(ts["volume"] / ts["volume"][0] - 1).max()
+        assert drift < 1e-6, (model, drift)
+        assert abs(summary["volume_drift"]) < 1e-6
+
+
+def asymmetric_history(model, n, t_eval=(0.0, 1.0, 5.0, 10.0, 20.0, 40.0)):
+    data = capsule_config({"model": model, "ca": 0.3, "sigma_r": 3.0, "eps_r": 2.0,
+                           "c_m": 5.0, "g_m": 0.0},
+                          n=n, law="skalak", params={"C": 1.0}, bending=BENDING)
+    sim = build_simulation(data)
+    x = np.cos(sim.spectral.alpha)
+    radius = 1.0 + 0.05 * eval_legendre(2, x) + 0.06 * eval_legendre(3, x)
+    state0 = sim.pack(radius * x, radius * np.sin(sim.spectral.alpha),
+                      sim.components.electrostatics.initial_state(sim.reference))
+    sol = solve_ivp(sim.rhs, (0.0, t_eval[-1]), state0, method="BDF", jac=sim.jacobian,
+                    rtol=1e-8, atol=1e-11, t_eval=list(t_eval))
+    assert sol.status == 0, sol.message
+    return [(t, sim.evaluate(s, need_velocity=True)) for t, s in zip(sol.t, sol.y.T)]
+
+
+def test_asymmetric_capsule_is_force_free_sem():
+    history = asymmetric_history("sem", 32)
+    for t, ev in history:
+        parts, scale = force_parts(ev.geometry, ev.fields)
+        assert max(abs(v) for v in parts.values()) < 1e-10, (t, parts)
+        assert scale > 0.1
+    # the shape really is fore-aft asymmetric and moving
+    g0, g1 = history[0][1].geometry, history[2][1].geometry
+    assert abs(g0.centroid_y) > 1e-3 and np.abs(g1.y - g0.y).max() > 1e-3
+
+
+@pytest.mark.xfail(strict=True, reason="capacitor model does not conserve the free charge on "
+                                       "a stretching membrane (no -q div_s u term): net charge "
+                                       "Q ~ 1e-3 and Coulomb force Ca Q on asymmetric shapes")
+def test_asymmetric_capsule_is_force_free_capacitor():
+    for t, ev in asymmetric_history("capacitor", 24, (0.0, 1.0, 5.0)):
+        g = ev.geometry
+        charge = g.integrate(ev.fields["charge"])
+        parts, _ = force_parts(g, ev.fields)
+        assert abs(charge) < 1e-8, (t, charge)
+        assert max(abs(v) for v in parts.values()) < 1e-8, (t, parts)
