@@ -35,8 +35,28 @@ def tanh_sinh(levels: int, u_max: float = 3.2) -> tuple[np.ndarray, np.ndarray, 
     return x, w, one_minus
 
 
+class _Interpolating:
+    """Interpolation matrices from nodal values to the points (built once per N)."""
+
+    spectral: SpectralMeridian
+    points: np.ndarray
+
+    @property
+    def size(self) -> int:
+        return self.points.shape[1]
+
+    @cached_property
+    def interp_even(self) -> np.ndarray:
+        """(N+1, Q, N+1): nodal values of an even field -> values at the points."""
+        return self.spectral.interpolation(self.points, "even")
+
+    @cached_property
+    def interp_odd(self) -> np.ndarray:
+        return self.spectral.interpolation(self.points, "odd")
+
+
 @dataclass
-class TargetQuadrature:
+class TargetQuadrature(_Interpolating):
     """Quadrature points alpha_q (N+1, Q) and weights w_q for each target node, and the
     interpolation matrices from nodal values to those points for even and odd fields."""
 
@@ -83,7 +103,7 @@ class TargetQuadrature:
 
 
 @dataclass
-class PanelQuadrature:
+class PanelQuadrature(_Interpolating):
     """The seed paper's rule, as a baseline: 16-point Gauss–Legendre on every element
     [alpha_j, alpha_j+1]; on the two elements next to the target the log singularity is
     smoothed by the substitution alpha = alpha_i +- h u^2 (graded towards the target).
@@ -110,15 +130,3 @@ class PanelQuadrature:
                 points[i, cols] = alpha[i] + offsets[i, cols]
                 weights[i, cols] = 2.0 * h * u * w
         self.points, self.weights, self.offsets = points, weights, offsets
-
-    @property
-    def size(self) -> int:
-        return self.points.shape[1]
-
-    @cached_property
-    def interp_even(self) -> np.ndarray:
-        return self.spectral.interpolation(self.points, "even")
-
-    @cached_property
-    def interp_odd(self) -> np.ndarray:
-        return self.spectral.interpolation(self.points, "odd")

@@ -7,7 +7,7 @@ from typing import Annotated
 import numpy as np
 from pydantic import Field
 
-from ehdframe.interfaces import ElectricResult
+from ehdframe.interfaces import ElectricResult, Params
 from ehdframe.numerics.laplace import SurfaceField, maxwell_traction
 
 ElectricCapillary = Annotated[float, Field(
@@ -29,6 +29,16 @@ MembraneCapacitance = Annotated[float, Field(
 MembraneConductance = Annotated[float, Field(
     0.0, ge=0.0, le=1e8, allow_inf_nan=False,
     description="Membrane conductance G_m = a G_m~ / sigma_e; dimensionless, 0 <= G_m <= 1e8.")]
+
+
+class MembraneModelParams(Params):
+    """Parameters of the capacitive-membrane models (capacitor, sem)."""
+
+    ca: ElectricCapillary
+    sigma_r: ConductivityRatio
+    eps_r: PermittivityRatio
+    c_m: MembraneCapacitance
+    g_m: MembraneConductance
 
 
 def pack_result(field: SurfaceField, ca: float, eps_r: float, phi_m: np.ndarray | None,

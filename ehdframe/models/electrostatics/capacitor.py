@@ -15,18 +15,8 @@ from __future__ import annotations
 import numpy as np
 
 from ehdframe import hookimpl
-from ehdframe.interfaces import ElectrostaticsModel, Params
-from ehdframe.models.electrostatics._common import (ConductivityRatio, ElectricCapillary,
-                                                    MembraneCapacitance, MembraneConductance,
-                                                    PermittivityRatio, pack_result)
-
-
-class CapacitorParams(Params):
-    ca: ElectricCapillary
-    sigma_r: ConductivityRatio
-    eps_r: PermittivityRatio
-    c_m: MembraneCapacitance
-    g_m: MembraneConductance
+from ehdframe.interfaces import ElectrostaticsModel
+from ehdframe.models.electrostatics._common import MembraneModelParams, pack_result
 
 
 class Capacitor(ElectrostaticsModel):
@@ -34,7 +24,7 @@ class Capacitor(ElectrostaticsModel):
 
     name = "capacitor"
     description = "Capacitor membrane model with fluid displacement currents (BEM-CM)."
-    Params = CapacitorParams
+    Params = MembraneModelParams
     state_names = ("phi_m", "charge")
 
     def initial_state(self, geometry) -> np.ndarray:

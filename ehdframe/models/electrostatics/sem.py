@@ -11,18 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from ehdframe import hookimpl
-from ehdframe.interfaces import ElectrostaticsModel, Params
-from ehdframe.models.electrostatics._common import (ConductivityRatio, ElectricCapillary,
-                                                    MembraneCapacitance, MembraneConductance,
-                                                    PermittivityRatio, pack_result)
-
-
-class SemParams(Params):
-    ca: ElectricCapillary
-    sigma_r: ConductivityRatio
-    eps_r: PermittivityRatio
-    c_m: MembraneCapacitance
-    g_m: MembraneConductance
+from ehdframe.interfaces import ElectrostaticsModel
+from ehdframe.models.electrostatics._common import MembraneModelParams, pack_result
 
 
 class Sem(ElectrostaticsModel):
@@ -30,7 +20,7 @@ class Sem(ElectrostaticsModel):
 
     name = "sem"
     description = "Simplified electrostatic model: capacitor membrane, no fluid displacement currents."
-    Params = SemParams
+    Params = MembraneModelParams
     state_names = ("phi_m",)
 
     def initial_state(self, geometry) -> np.ndarray:
