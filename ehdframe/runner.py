@@ -53,6 +53,7 @@ class Runner:
         self.stop_requested = True
 
     def _save_checkpoint(self, solver, steps, outputs, wall):
+        self.writer.flush()
         state = {"t": solver.t, "steps": steps, "outputs": list(outputs), "stats": self.stats,
                  "evaluations": self.evaluations, "jacobians": self.jacobians, "wall": wall}
         checkpoint.save(self.outdir, state, solver)
@@ -153,7 +154,9 @@ class Runner:
                     self._record(t_out, state if t_out == t else dense(t_out), snapshot=True)
                 if dense is None:
                     self._record(t, state, snapshot=False)
-                elif solver.status == "running":
+                elif solver.status == "running" and self.writer.up_to_date:
+                    # checkpoint whenever the snapshots on disk are complete, so that a
+                    # resumed run finds every snapshot up to the checkpoint
                     self._save_checkpoint(solver, steps, outputs, time.perf_counter() - wall0)
                 self._progress(t, t - t_old, steps, wall0)
                 if steady_tol > 0 and np.abs(rate).max() < steady_tol:

@@ -73,7 +73,7 @@ class Simulation:
         """Rate of change of the state and the surface fields (snapshot contents)."""
         c = self.components
         geometry, electric = self.unpack(state)
-        operators = BoundaryOperators(geometry, self.quadrature)
+        operators = self._operators(geometry)
         zero = np.zeros(geometry.n + 1)
         es = c.electrostatics.evaluate(geometry, operators, electric)
         fields = {"phi_m": es.phi_m, "e_n_in": es.e_n_in, "e_n_out": es.e_n_out,
@@ -108,6 +108,15 @@ class Simulation:
     def rhs(self, t: float, state: np.ndarray) -> np.ndarray:
         return self.evaluate(state).rate
 
+    def _operators(self, geometry: Geometry) -> BoundaryOperators:
+        """Boundary operators of the shape; a frozen shape keeps one set for the whole run
+        (its matrices and factorisations are then computed once)."""
+        if not self.frozen:
+            return BoundaryOperators(geometry, self.quadrature)
+        if getattr(self, "_frozen_operators", None) is None:
+            self._frozen_operators = BoundaryOperators(geometry, self.quadrature)
+        return self._frozen_operators
+
     # -- approximate Jacobian for implicit integrators -----------------------------------------
     def _shape_rate(self, geometry, operators, tau_n, tau_t) -> np.ndarray:
         c = self.components
@@ -131,7 +140,7 @@ class Simulation:
         """
         c = self.components
         geometry, electric = self.unpack(state)
-        operators = BoundaryOperators(geometry, self.quadrature)
+        operators = self._operators(geometry)
         es = c.electrostatics.evaluate(geometry, operators, electric)
         n_shape = 2 * geometry.n
         jac = np.zeros((state.size, state.size))

@@ -11,6 +11,7 @@ import csv
 import json
 import math
 import os
+import time
 import uuid
 from collections.abc import Callable
 from pathlib import Path
@@ -62,6 +63,7 @@ class RunWriter:
         self._csv: IO[str] | None = None
         self._columns: tuple[str, ...] = ()
         self._snapshots: list[dict[str, np.ndarray]] = []
+        self._written, self._last_write, self._write_cost = 0, -np.inf, 0.0
         if resume_at is not None:
             self._truncate(resume_at)
 
@@ -73,6 +75,7 @@ class RunWriter:
                 keep = data["t"] <= t
                 arrays = {k: data[k][keep] for k in data.files}
             self._snapshots = [{k: arrays[k][i] for k in arrays} for i in range(int(keep.sum()))]
+            self._written = len(self._snapshots)
             atomic_write(snaps, lambda f: np.savez(f, **arrays))
         series = self.outdir / "timeseries.csv"
         if series.exists():
@@ -116,8 +119,26 @@ class RunWriter:
             if bad:
                 raise ValueError(f"snapshot fields {bad} changed shape")
         self._snapshots.append(snap)
-        arrays = {k: np.stack([s[k] for s in self._snapshots]) for k in snap}
+        # rewriting every snapshot costs O(T^2) over a run: rewrite once the time since the
+        # last write exceeds 10x that write's duration (<= ~10 % overhead); close() and
+        # flush() always write, so a run that ends (or is interrupted) loses nothing
+        if time.perf_counter() - self._last_write >= 10.0 * self._write_cost:
+            self._write_snapshots()
+
+    @property
+    def up_to_date(self) -> bool:
+        """True when snapshots.npz holds every snapshot added so far."""
+        return self._written == len(self._snapshots)
+
+    def _write_snapshots(self) -> None:
+        if not self._snapshots or self._written == len(self._snapshots):
+            return
+        start = time.perf_counter()
+        arrays = {k: np.stack([s[k] for s in self._snapshots]) for k in self._snapshots[0]}
         atomic_write(self.outdir / "snapshots.npz", lambda f: np.savez(f, **arrays))
+        self._written = len(self._snapshots)
+        self._last_write = time.perf_counter()
+        self._write_cost = self._last_write - start
 
     def write_summary(self, summary: dict) -> None:
         """``summary.json``: contract keys (missing ones null), extra keys kept, NaN -> null."""
@@ -129,10 +150,13 @@ class RunWriter:
         atomic_write(self.outdir / "summary.json", lambda f: f.write(text.encode()))
 
     def flush(self) -> None:
+        """Write everything held back (snapshots) and flush the time series."""
+        self._write_snapshots()
         if self._csv is not None:
             self._csv.flush()
 
     def close(self) -> None:
+        self._write_snapshots()
         if self._csv is not None:
             self._csv.close()
             self._csv = None

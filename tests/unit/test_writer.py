@@ -52,8 +52,10 @@ def test_snapshots(tmp_path):
     w = RunWriter(tmp_path)
     for t in (0.0, 1.0, 2.0):
         w.add_snapshot(snapshot(t))
-        data = read_snapshots(tmp_path)  # complete after every call
+        w.flush()
+        data = read_snapshots(tmp_path)  # complete after every flush
         assert data["t"].shape == (int(t) + 1,)
+        assert w.up_to_date
     assert set(data) == {"t", *SNAPSHOT_FIELDS}
     assert data["r"].shape == (3, 9)
     np.testing.assert_allclose(data["y"][2], snapshot(2.0)["y"])
@@ -64,6 +66,20 @@ def test_snapshots(tmp_path):
         w.add_snapshot({"t": 3.0, "r": np.zeros(9)})
     with pytest.raises(ValueError, match="'t'"):
         w.add_snapshot({"r": np.zeros(9)})
+
+
+def test_snapshot_rewrites_are_throttled_but_close_writes_all(tmp_path):
+    """Rewriting snapshots.npz on every snapshot is O(T^2): writes are spaced by 10x their own
+    cost, and close() writes whatever is held back."""
+    w = RunWriter(tmp_path)
+    w.add_snapshot(snapshot(0.0))            # the first one is written at once
+    assert read_snapshots(tmp_path)["t"].shape == (1,)
+    w._write_cost = 1e9                        # pretend writes are very expensive
+    for t in (1.0, 2.0, 3.0):
+        w.add_snapshot(snapshot(t))
+    assert read_snapshots(tmp_path)["t"].shape == (1,) and not w.up_to_date
+    w.close()
+    assert read_snapshots(tmp_path)["t"].shape == (4,)
 
 
 def test_summary(tmp_path):

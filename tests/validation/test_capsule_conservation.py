@@ -19,7 +19,7 @@ y-component Int (f_n n_y + f_t t_y) dS with the spectral surface quadrature.
   solve_ivp to t = 40): SEM, N = 32: |F_el|, |F_E|, |F_b| <= 1.3e-11, total <= 9.2e-12 at
   t = 0, 1, 5, 10, 20, 40 (elastic 1.3e-11, Maxwell 2.1e-12, bending 3.1e-12; N = 16: 2.8e-6,
   N = 24: 7.9e-9 -- spectral convergence; bound 1e-10 at N = 32).
-* BUG (capacitor model, strict xfail): on the same asymmetric capsule the free charge is not
+* FIXED (capacitor charge_convection, default on): before, on the same asymmetric capsule the free charge was not
   conserved, Q = Int q dS = -9.1e-4 at t = 1 (from Q(0) = 0; converged in N: same at 24 and
   32), and the Maxwell traction then carries exactly the Coulomb force Ca Q E0
   (F_E = -2.720e-4 = Ca Q).  The model advances q at material points without the surface
@@ -131,9 +131,6 @@ def test_asymmetric_capsule_is_force_free_sem():
     assert abs(g0.centroid_y) > 1e-3 and np.abs(g1.y - g0.y).max() > 1e-3
 
 
-@pytest.mark.xfail(strict=True, reason="capacitor model does not conserve the free charge on "
-                                       "a stretching membrane (no -q div_s u term): net charge "
-                                       "Q ~ 1e-3 and Coulomb force Ca Q on asymmetric shapes")
 def test_asymmetric_capsule_is_force_free_capacitor():
     for t, ev in asymmetric_history("capacitor", 24, (0.0, 1.0, 5.0)):
         g = ev.geometry

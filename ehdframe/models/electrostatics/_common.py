@@ -41,6 +41,15 @@ class MembraneModelParams(Params):
     g_m: MembraneConductance
 
 
+def surface_charge_transport(geometry, q, u_n, u_t, v_t):
+    """Convection and dilation of a surface density q on the moving interface, at nodes moving
+    tangentially with v_t (Stone 1990): -(1/r) d(r q u_t)/ds - q (K_s + K_phi) u_n + v_t dq/ds;
+    at material nodes (v_t = u_t) this is -q div_s u."""
+    g = geometry
+    flux = g.divide_by_r(g.spectral.d_even @ (g.r * q * u_t)) / g.metric
+    return -flux - q * 2.0 * g.mean_curvature * u_n + v_t * g.d_ds(q, "even")
+
+
 def pack_result(field: SurfaceField, ca: float, eps_r: float, phi_m: np.ndarray | None,
                 dstate_dt: np.ndarray, **extra) -> ElectricResult:
     """ElectricResult with the Maxwell traction of ``field``."""

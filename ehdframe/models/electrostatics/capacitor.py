@@ -8,15 +8,27 @@ shape E_n,e = -(A phi_m + B q + c) is linear in the state,
 d/dt is taken at the material points and the linear maps A, B at the current shape (the
 shape's own rate of change is left out of dE_n/dt, as in the paper).  Initial condition:
 uncharged membrane, phi_m = 0, q = 0 (with eps_r = 1, E_n,i = E_n,e = cos theta).
+With ``charge_convection`` (default) the free charge q, carried by the material points, is
+also diluted as the membrane stretches, dq/dt += -q div_s u, so the total charge stays zero
+(without it an asymmetric capsule gains a net charge, measured -9e-4 by t = 1; the paper does
+not state the term).  phi_m is a potential difference and has no such term.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from pydantic import Field
 
 from ehdframe import hookimpl
 from ehdframe.interfaces import ElectrostaticsModel
-from ehdframe.models.electrostatics._common import MembraneModelParams, pack_result
+from ehdframe.models.electrostatics._common import (MembraneModelParams, pack_result,
+                                                    surface_charge_transport)
+
+
+class CapacitorParams(MembraneModelParams):
+    charge_convection: bool = Field(
+        True, description="Dilute the membrane's free charge with the surface stretching "
+                          "(-q div_s u at the material points); false: the paper's form.")
 
 
 class Capacitor(ElectrostaticsModel):
@@ -24,7 +36,7 @@ class Capacitor(ElectrostaticsModel):
 
     name = "capacitor"
     description = "Capacitor membrane model with fluid displacement currents (BEM-CM)."
-    Params = MembraneModelParams
+    Params = CapacitorParams
     state_names = ("phi_m", "charge")
 
     def initial_state(self, geometry) -> np.ndarray:
@@ -41,6 +53,14 @@ class Capacitor(ElectrostaticsModel):
         lhs = p.c_m * np.eye(len(phi_m)) + a_mat
         dphi = np.linalg.solve(lhs, field.e_n_out - b_mat @ dq - p.g_m * phi_m)
         return pack_result(field, p.ca, p.eps_r, phi_m, np.stack([dphi, dq]), charge=charge)
+
+
+    def transport(self, geometry, state, u_n, u_t, v_t):
+        if not self.params.charge_convection:
+            return None
+        rate = np.zeros_like(state)
+        rate[1] = surface_charge_transport(geometry, state[1], u_n, u_t, v_t)
+        return rate
 
 
 @hookimpl

@@ -16,7 +16,8 @@ from pydantic import Field
 from ehdframe import hookimpl
 from ehdframe.interfaces import ElectrostaticsModel, Params
 from ehdframe.models.electrostatics._common import (ConductivityRatio, ElectricCapillary,
-                                                    PermittivityRatio, pack_result)
+                                                    PermittivityRatio, pack_result,
+                                                    surface_charge_transport)
 
 
 class LeakyDielectricParams(Params):
@@ -62,10 +63,7 @@ class LeakyDielectric(ElectrostaticsModel):
         p = self.params
         if not (p.charge_relaxation and p.charge_convection):
             return None
-        g, q = geometry, state[0]
-        flux = g.divide_by_r(g.spectral.d_even @ (g.r * q * u_t)) / g.metric
-        rate = -flux - q * 2.0 * g.mean_curvature * u_n + v_t * g.d_ds(q, "even")
-        return rate[None, :]
+        return surface_charge_transport(geometry, state[0], u_n, u_t, v_t)[None, :]
 
 
 @hookimpl
