@@ -175,7 +175,7 @@ class Runner:
 
     def _finish(self, status, message, t, state, steps, wall0) -> dict:
         geometry, _ = self.sim.unpack(state)
-        volume0 = self.sim.reference.volume
+        volume0 = self.sim.initial.volume
         summary = {"status": status, "message": message, "t_final": t, "steps": steps,
                    "wall_s": time.perf_counter() - wall0, "dd_final": geometry.deformation,
                    **self.stats, "volume_drift": (geometry.volume - volume0) / volume0,

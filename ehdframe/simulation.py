@@ -40,10 +40,15 @@ class Simulation:
             self.quadrature = PanelQuadrature(self.spectral)
         else:
             self.quadrature = TargetQuadrature(self.spectral, num.quadrature_levels)
-        self.reference = initial_shape(self.spectral, cfg.geometry.initial, cfg.geometry.aspect,
-                                       cfg.geometry.reduced_volume)
+        self.initial = initial_shape(self.spectral, cfg.geometry.initial, cfg.geometry.aspect,
+                                     cfg.geometry.reduced_volume)
         self.t_h = cfg.fluid.t_h
         self.frozen = cfg.dynamics.frozen_shape
+        self.reference = self.initial  # stress-free shape of a membrane
+        if cfg.geometry.reference == "sphere":  # pre-stretched initial shape
+            radius = (3.0 * self.initial.volume / (4.0 * np.pi)) ** (1.0 / 3.0)
+            unit = initial_shape(self.spectral)
+            self.reference = Geometry(self.spectral, radius * unit.y, radius * unit.r)
         c = components
         c.scene.bind(c.membrane, c.bending, self.reference)
         self.n_states = len(c.electrostatics.state_names)
@@ -55,7 +60,7 @@ class Simulation:
 
     # -- state ---------------------------------------------------------------------------------
     def initial_state(self) -> np.ndarray:
-        g = self.reference
+        g = self.initial
         return self.pack(g.y, g.r, self.components.electrostatics.initial_state(g))
 
     def pack(self, y, r, electric) -> np.ndarray:

@@ -34,7 +34,7 @@ def solve_steady(sim: Simulation, state0: np.ndarray | None = None,
     """Root of sim.rhs from ``state0`` (default: the initial state)."""
     state0 = sim.initial_state() if state0 is None else state0
     count = [0]
-    volume0 = sim.reference.volume
+    volume0 = sim.initial.volume
 
     def residual(state):
         count[0] += 1

@@ -55,6 +55,11 @@ class GeometryConfig(Section):
             raise ValueError("aspect != 1 requires initial: spheroid")
         return v
 
+    reference: Literal["initial", "sphere"] = spec(
+        "initial", "Stress-free reference shape of a capsule membrane: the initial shape, or the "
+        "sphere of the same volume (the initial shape is then pre-stretched and relaxes back; "
+        "material point j sits at polar angle pi j / n on the reference sphere).",
+        "initial, sphere")
     reduced_volume: float = spec(
         1.0, "Reduced volume v = 3 V / (4 pi R_A^3), R_A the area-equivalent radius: the "
         "initial shape is the prolate spheroid of this v (its aspect found by root-finding; "
