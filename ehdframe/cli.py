@@ -40,7 +40,46 @@ def _load(args: argparse.Namespace) -> tuple[Any, Any, dict]:
     return cfg, components, resolved
 
 
+def _plot_kinds(values: list[str]) -> list[str]:
+    """The kinds of ``run --plot A,B --plot C`` in order, without repeats (ValueError naming
+    the unknown ones: checked before the run starts)."""
+    from ehdframe.visuals.figures import KINDS  # light: numpy and yaml only
+
+    kinds = list(dict.fromkeys(k.strip() for v in values for k in v.split(",") if k.strip()))
+    if values and not kinds:
+        raise ValueError("no kind given")
+    bad = [k for k in kinds if k not in KINDS]
+    if bad:
+        raise ValueError(f"{', '.join(map(repr, bad))} {'is' if len(bad) == 1 else 'are'} "
+                         f"not one of {', '.join(KINDS)}")
+    return kinds
+
+
+def _plot_after_run(outdir: Path, kinds: list[str]) -> bool:
+    """Draw ``kinds`` of a finished run into its directory, printing the paths; False if a
+    figure could not be drawn (reported on stderr)."""
+    if not (outdir / "snapshots.npz").is_file():
+        print(f"--plot: no figures drawn: {str(outdir)!r} has no snapshots.npz",
+              file=sys.stderr)
+        return True
+    from ehdframe.visuals.figures import plot_run  # lazy: matplotlib
+
+    ok = True
+    for kind in kinds:
+        try:
+            print(plot_run(outdir, kind), flush=True)
+        except EhdframeError as exc:
+            _err(f"--plot {kind}: {exc}")
+            ok = False
+    return ok
+
+
 def cmd_run(args: argparse.Namespace) -> int:
+    try:
+        kinds = _plot_kinds(args.plot)
+    except ValueError as exc:
+        _err(f"--plot: {exc}")
+        return 2
     if args.resume:
         if args.file or args.set or args.output:
             _err("--resume RUN takes no FILE, -o or --set: the run's config.yaml is used")
@@ -68,8 +107,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     if not args.quiet:
         t_final, steps = summary.get("t_final"), summary.get("steps")
         print(f"{status}: t_final={t_final} steps={steps} -> {outdir}"
-              + (f" ({summary['message']})" if summary.get("message") else ""))
-    return 0 if status in OK_STATUSES else 1
+              + (f" ({summary['message']})" if summary.get("message") else ""), flush=True)
+    code = 0 if status in OK_STATUSES else 1
+    if kinds and not _plot_after_run(outdir, kinds) and code == 0:
+        code = 2
+    return code
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
@@ -116,13 +158,31 @@ def cmd_plugins(args: argparse.Namespace) -> int:
     return 0
 
 
+#: options of ``plot`` that only the flow figure takes
+FLOW_OPTIONS = (("snapshot", "--snapshot"), ("grid", "--grid"), ("streamlines", "--streamlines"))
+
+
 def cmd_plot(args: argparse.Namespace) -> int:
     from ehdframe.visuals.figures import KINDS, plot_run  # lazy: matplotlib
 
     if args.kind not in KINDS:
         _err(f"--kind: {args.kind!r} is not one of {', '.join(KINDS)}")
         return 2
-    path = plot_run(args.run, args.kind, args.output)
+    if args.kind != "flow":
+        given = [flag for name, flag in FLOW_OPTIONS if getattr(args, name) is not None]
+        if given:
+            _err(f"{', '.join(given)}: only for --kind flow")
+            return 2
+    if args.kind == "dd" and args.time:
+        _err("--time: not for --kind dd (it selects snapshots)")
+        return 2
+    if args.kind == "flow" and len(args.time) > 1:
+        _err("--time: --kind flow draws one snapshot; give one --time")
+        return 2
+    options = {} if args.kind != "flow" else {
+        "snapshot": args.snapshot, "grid": args.grid,
+        "streamlines": args.streamlines or "streamplot"}
+    path = plot_run(args.run, args.kind, args.output, times=args.time or None, **options)
     print(path)
     return 0
 
@@ -144,6 +204,10 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("-o", "--output", help="run directory (overrides output.dir)")
     run.add_argument("--set", **overrides)
     run.add_argument("--quiet", action="store_true", help="no progress output")
+    run.add_argument("--plot", action="append", default=[], metavar="KIND[,KIND...]",
+                     help="after the run, draw these figures (ehdframe plot kinds: dd, "
+                     "shapes, tensions, fields, flow) into the run directory and print their "
+                     "paths; repeatable")
     run.set_defaults(func=cmd_run)
     val = sub.add_parser("validate", help="check a config and print it fully resolved")
     val.add_argument("file", help="YAML run configuration")
@@ -154,9 +218,21 @@ def build_parser() -> argparse.ArgumentParser:
     plot = sub.add_parser("plot", help="draw a figure of a run directory")
     plot.add_argument("run", help="run directory (written by ehdframe run)")
     plot.add_argument("--kind", default="dd", metavar="KIND",
-                      help="dd (default), shapes, tensions or fields")
+                      help="dd (default), shapes, tensions, fields or flow")
     plot.add_argument("-o", "--output", help="output file (.png, .pdf or .svg; default "
                       "RUN/KIND.png)")
+    pick = plot.add_mutually_exclusive_group()
+    pick.add_argument("--time", action="append", type=float, default=[], metavar="T",
+                      help="draw the snapshot nearest to time T (repeatable for shapes, "
+                      "tensions, fields; one for flow)")
+    pick.add_argument("--snapshot", type=int, metavar="INDEX",
+                      help="flow: snapshot index (negative from the end; default -1)")
+    plot.add_argument("--grid", type=int, metavar="N", help="flow: grid points along the "
+                      "axis, N x N over the mirrored section (default 41; e.g. 81 for a finer "
+                      "one)")
+    plot.add_argument("--streamlines", choices=("streamplot", "psi"), help="flow: "
+                      "streamplot of the velocity (default) or contours of the streamfunction "
+                      "(exact, slower)")
     plot.set_defaults(func=cmd_plot)
     for name in EXTERNAL_COMMANDS:  # verbs living in their own modules
         module = importlib.import_module(f"ehdframe.commands.{name}")

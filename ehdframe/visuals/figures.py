@@ -1,4 +1,4 @@
-"""Figures of a run directory (``docs/outputs.md``): DD(t), shapes, tensions, fields.
+"""Figures of a run directory (``docs/outputs.md``): DD(t), shapes, tensions, fields, flow.
 
 matplotlib is imported lazily inside the functions (Agg backend, no display needed), so
 importing this module costs nothing.  Colours are the Okabe–Ito colour-blind-safe palette,
@@ -21,7 +21,7 @@ from ehdframe.errors import EhdframeError
 OKABE_ITO = ("#000000", "#E69F00", "#56B4E9", "#009E73", "#0072B2", "#D55E00", "#CC79A7",
              "#F0E442")
 LINESTYLES = ("-", "--", "-.", ":", (0, (5, 1, 1, 1, 1, 1)), (0, (1, 1)))
-KINDS = ("dd", "shapes", "tensions", "fields")
+KINDS = ("dd", "shapes", "tensions", "fields", "flow")
 #: Largest number of snapshots drawn by the snapshot-based kinds.
 MAX_SNAPSHOTS = 6
 
@@ -288,14 +288,19 @@ def _plot_fields(run_dir: Path, config: dict, out: Path,
 
 
 def plot_run(run_dir: str | Path, kind: str = "dd", out: str | Path | None = None,
-             times: Sequence[float] | None = None) -> Path:
+             times: Sequence[float] | None = None, *, snapshot: int | None = None,
+             grid: int | None = None, streamlines: str = "streamplot") -> Path:
     """Draw one figure of a run directory; returns the written file.
 
     ``kind``: ``dd`` (DD vs t, timeseries.csv), ``shapes`` (mirrored meridians), ``tensions``
-    (T_s, T_phi vs theta0) or ``fields`` (phi_m, tau_n, tau_t vs polar angle), the last three
-    from snapshots.npz at up to ``MAX_SNAPSHOTS`` snapshots (or those nearest to ``times``).
-    ``out`` defaults to ``<run_dir>/<kind>.png``; ``.pdf`` / ``.svg`` select the format.
-    Raises ``PlotError`` for a missing directory or file, a missing field or unknown kind.
+    (T_s, T_phi vs theta0) or ``fields`` (phi_m, tau_n, tau_t vs polar angle), these three
+    from snapshots.npz at up to ``MAX_SNAPSHOTS`` snapshots (or those nearest to ``times``);
+    ``flow`` (:mod:`ehdframe.visuals.flow`: streamlines, interface velocity and electric
+    traction of one snapshot: index ``snapshot``, else the one nearest to ``times[0]``, else
+    the last; ``grid`` points along the axis, default 41; ``streamlines`` ``streamplot`` or
+    ``psi``).  ``out`` defaults to ``<run_dir>/<kind>.png``; ``.pdf`` / ``.svg`` select the
+    format.  Raises ``PlotError`` for a missing directory or file, a missing field or unknown
+    kind.
     """
     if kind not in KINDS:
         raise PlotError(f"kind {kind!r} is not one of {', '.join(KINDS)}")
@@ -304,6 +309,13 @@ def plot_run(run_dir: str | Path, kind: str = "dd", out: str | Path | None = Non
     config = read_config(path)
     if kind == "dd":
         return _plot_dd(path, config, target)
+    if kind == "flow":
+        from ehdframe.visuals.flow import GRID, plot_flow
+
+        time = float(times[0]) if times else None
+        return plot_flow(path, config, target, snapshot=snapshot,
+                         time=None if snapshot is not None else time,
+                         grid=GRID if grid is None else grid, streamlines=streamlines)
     plotter = {"shapes": _plot_shapes, "tensions": _plot_tensions, "fields": _plot_fields}
     return plotter[kind](path, config, target, times)
 

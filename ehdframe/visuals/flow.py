@@ -1,0 +1,244 @@
+"""The ``flow`` figure: streamlines, interface velocity and electric traction of one snapshot.
+
+The model is the seed paper's flow figures (Das & Thaokar, the Ca = 0.45 / sigma_r = 0.1 and
+Ca = 2 / sigma_r = 10 sequences): the meridional cross-section with the field axis y vertical,
+mirrored about the axis (x = -r on the left, x = +r on the right), the streamlines of the flow
+inside and outside the interface, arrows of the interface velocity u = u_n n + u_t t on the
+left half and of the electric (Maxwell) traction tau = tau_n n + tau_t t on the right half, both
+drawn from the interface.
+
+The flow is :meth:`FlowField.from_snapshot <ehdframe.numerics.flowfield.FlowField>`: the force
+density reproducing the snapshot's interface velocity (viscosity ratio 1), plus the imposed
+extensional flow if the run has one.  It is evaluated on a uniform grid of the half plane r >= 0
+(``grid`` points along the axis, ``grid // 2 + 1`` radially: ``grid x grid`` over the mirrored
+section) and drawn either with matplotlib's ``streamplot`` (default: curves with arrows, line
+width growing with the speed; ~0.5-1 s at grid 41) or as contours of the Stokes streamfunction
+(``streamlines="psi"``: exact streamlines without arrows, ~5x slower).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ehdframe.numerics.flowfield import FlowField
+from ehdframe.numerics.geometry import Geometry
+from ehdframe.numerics.spectral import SpectralMeridian
+from ehdframe.visuals.figures import (OKABE_ITO, PlotError, _pyplot, _save, _snapshots,
+                                      _wrap, run_label)
+
+#: default grid points along the axis (the mirrored section is GRID x GRID points)
+GRID = 41
+STREAMLINES = ("streamplot", "psi")
+#: arrows per half of the meridian (equispaced in arc length, poles excluded)
+ARROWS = 18
+#: colours (Okabe-Ito): streamlines, interface, velocity arrows, traction arrows
+C_STREAM, C_INTERFACE = "#7F7F7F", OKABE_ITO[0]  # grey, black
+C_VELOCITY, C_TRACTION = OKABE_ITO[5], OKABE_ITO[4]  # vermillion, blue
+
+
+def pick_snapshot(t: np.ndarray, snapshot: int | None = None, time: float | None = None) -> int:
+    """Index of the snapshot to draw: ``snapshot`` (negative counts from the end), else the
+    one nearest to ``time``, else the last."""
+    count = np.size(t)
+    if snapshot is not None and time is not None:
+        raise PlotError("give a snapshot index or a time, not both")
+    if snapshot is not None:
+        if not -count <= snapshot < count:
+            raise PlotError(f"snapshot {snapshot} out of range: the run has {count} "
+                            f"snapshot(s) (index 0 .. {count - 1}, or negative from the end)")
+        return snapshot % count
+    if time is not None:
+        return int(np.argmin(np.abs(np.asarray(t, float) - time)))
+    return count - 1
+
+
+def _imposed_flow(config: dict) -> float:
+    """Strain rate G of the imposed extensional flow in the snapshot's units (0 if none)."""
+    flow = config.get("flow") or {}
+    if flow.get("imposed", "none") != "extensional":
+        return 0.0
+    t_h = float((config.get("fluid") or {}).get("t_h", 1.0) or 1.0)
+    return float(flow.get("ca", 0.0)) / t_h
+
+
+def flow_of_snapshot(snaps: dict, index: int, strain: float = 0.0):
+    """FlowField of snapshot ``index`` (its disturbance part if ``strain`` != 0: the imposed
+    flow G (y, -r/2) is taken off the interface velocity first)."""
+    if strain == 0.0:
+        return FlowField.from_snapshot(snaps, index)
+    y, r = snaps["y"][index], snaps["r"][index]
+    a_y, a_r = strain * y, -0.5 * strain * r
+    g = Geometry(SpectralMeridian(len(y) - 1), y, r)
+    u_n = snaps["u_n"][index] - (a_y * g.n_y + a_r * g.n_r)
+    u_t = snaps["u_t"][index] - (a_y * g.t_y + a_r * g.t_r)
+    return FlowField.from_surface_velocity(g, u_n, u_t)
+
+
+def _off_interface(flow, y: np.ndarray, r: np.ndarray, tol: float):
+    """The field points, those closer than ``tol`` to the interface moved to distance ``tol``
+    along the normal (the flow field is not defined on the interface itself)."""
+    alpha, dist = flow.nearest(y, r)
+    near = dist < tol
+    y, r = y.ravel().copy(), r.ravel().copy()
+    if np.any(near):
+        g = flow.geometry
+        even = g.spectral.interpolation(alpha[near], "even")
+        odd = g.spectral.interpolation(alpha[near], "odd")
+        ys, rs, ny, nr = even @ g.y, odd @ g.r, even @ g.n_y, odd @ g.n_r
+        norm = np.hypot(ny, nr)
+        y[near] = ys + tol * ny / norm
+        r[near] = np.abs(rs + tol * nr / norm)
+    return y, r
+
+
+def _grid(y_mid: float, half: float, grid: int):
+    n_y = grid if grid % 2 else grid + 1
+    n_r = n_y // 2 + 1
+    ys = np.linspace(y_mid - half, y_mid + half, n_y)
+    rs = np.linspace(0.0, half, n_r)
+    return ys, rs
+
+
+def _surface_arrows(snap: dict[str, np.ndarray], kn: str, kt: str, count: int):
+    """(y, r, v_y, v_r) of v = v_n n + v_t t at ``count`` points equispaced in arc length."""
+    g = Geometry(SpectralMeridian(len(snap["y"]) - 1), snap["y"], snap["r"])
+    fine = np.linspace(0.0, np.pi, 16 * g.n + 1)
+    metric = g.spectral.interpolation(fine, "even") @ g.metric
+    s = np.r_[0.0, np.cumsum(0.5 * (metric[1:] + metric[:-1]) * np.diff(fine))]
+    alpha = np.interp((np.arange(count) + 0.5) / count * s[-1], s, fine)
+    even = g.spectral.interpolation(alpha, "even")
+    odd = g.spectral.interpolation(alpha, "odd")
+    v_n, v_t = snap[kn], snap[kt]
+    v_y = v_n * g.n_y + v_t * g.t_y  # even
+    v_r = v_n * g.n_r + v_t * g.t_r  # odd
+    return even @ g.y, odd @ g.r, even @ v_y, odd @ v_r
+
+
+def _levels(psi: np.ndarray, count: int = 22) -> np.ndarray:
+    """Contour levels of psi at quantiles of its values (so the weak flow inside the interface
+    gets lines as well as the strong one outside), the zero level excluded."""
+    values = psi[np.isfinite(psi)]
+    values = values[np.abs(values) > 1e-9 * np.max(np.abs(values), initial=0.0)]
+    if values.size == 0:
+        return np.empty(0)
+    return np.unique(np.quantile(values, np.linspace(0.02, 0.98, count)))
+
+
+def _nice(value: float) -> float:
+    """A round number (1, 2 or 5 times a power of ten) close to and not above ``value``."""
+    if not np.isfinite(value) or value <= 0:
+        return 0.0
+    exp = np.floor(np.log10(value))
+    mant = value / 10**exp
+    return float(next(m for m in (5.0, 2.0, 1.0) if mant >= m) * 10**exp)
+
+
+def _quiver(ax: Any, x, y, vx, vy, length: float, colour: str, key_at: tuple, label: str):
+    """Arrows from (x, y), the longest ``length`` long, with a key; nothing if all zero."""
+    vmax = float(np.max(np.hypot(vx, vy))) if np.size(vx) else 0.0
+    if not np.isfinite(vmax) or vmax == 0.0:
+        ax.text(*key_at, f"{label}: 0", transform=ax.transAxes, fontsize=7, color=colour,
+                ha="left", va="center", zorder=7)
+        return
+    q = ax.quiver(x, y, vx, vy, angles="xy", scale_units="xy", scale=vmax / length,
+                  color=colour, width=0.004, headwidth=3.5, headlength=4, zorder=4, pivot="tail")
+    ref = _nice(vmax)
+    key = ax.quiverkey(q, *key_at, ref, f"{label}: {ref:.3g}", labelpos="E",
+                       coordinates="axes", fontproperties={"size": 7}, labelcolor=colour)
+    key.set_zorder(7)
+
+
+def plot_flow(run_dir: Path, config: dict, out: Path, snapshot: int | None = None,
+              time: float | None = None, grid: int = GRID,
+              streamlines: str = "streamplot") -> Path:
+    """Draw the flow figure of one snapshot (default the last) of ``run_dir`` into ``out``."""
+    if streamlines not in STREAMLINES:
+        raise PlotError(f"streamlines {streamlines!r} is not one of {', '.join(STREAMLINES)}")
+    if grid < 5:
+        raise PlotError(f"grid {grid}: needs at least 5 points along the axis")
+    lam = (config.get("fluid") or {}).get("viscosity_ratio", 1.0)
+    if lam != 1.0:
+        raise PlotError(f"flow figure: viscosity ratio {lam:g} is not supported (the flow "
+                        "field is implemented for viscosity ratio 1 only)")
+    snaps = _snapshots(run_dir, ("r", "y", "u_n", "u_t"))
+    k = pick_snapshot(snaps["t"], snapshot, time)
+    snap = {key: v[k] for key, v in snaps.items()}
+    y_s, r_s = snap["y"], snap["r"]
+    if not (np.all(np.isfinite(y_s)) and np.all(np.isfinite(r_s))):
+        raise PlotError(f"snapshot {k} (t = {snap['t']:g}) has a non-finite shape")
+    strain = _imposed_flow(config)
+    try:
+        flow = flow_of_snapshot(snaps, k, strain)
+    except (np.linalg.LinAlgError, ValueError) as exc:
+        raise PlotError(f"snapshot {k}: cannot reconstruct the flow: {exc}") from exc
+    y_mid = 0.5 * (y_s[0] + y_s[-1])
+    size = max(float(np.max(np.abs(y_s - y_mid))), float(np.max(r_s)))
+    half = 1.6 * size
+    ys, rs = _grid(y_mid, half, grid)
+    h = rs[1] - rs[0]
+    Y, R = np.meshgrid(ys, rs, indexing="ij")  # (n_y, n_r)
+    yq, rq = _off_interface(flow, Y, R, 1e-3 * h)
+    yq, rq = yq.reshape(Y.shape), rq.reshape(Y.shape)
+    with np.errstate(all="ignore"):
+        u_y, u_r = flow.velocity(yq, rq)
+        psi = flow.streamfunction(yq, rq) if streamlines == "psi" else None
+    if strain:
+        u_y, u_r = u_y + strain * Y, u_r - 0.5 * strain * R
+        if psi is not None:
+            psi = psi + 0.5 * strain * Y * R**2
+    # mirror: x = -r (left, u_x = -u_r) ... x = +r (right)
+    x = np.r_[-rs[:0:-1], rs]
+    U = np.hstack([-u_r[:, :0:-1], u_r])
+    V = np.hstack([u_y[:, :0:-1], u_y])
+    speed = np.hypot(U, V)
+    finite = np.isfinite(speed)
+    vmax = float(np.max(speed[finite])) if np.any(finite) else 0.0
+
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6.2, 6.6))
+    if vmax > 0.0 and psi is None:
+        lw = 0.4 + 1.4 * np.where(finite, speed, 0.0) / vmax
+        ax.streamplot(x, ys, np.ma.masked_invalid(U), np.ma.masked_invalid(V), density=1.3,
+                      color=C_STREAM, linewidth=lw, arrowsize=0.8, zorder=1)
+    elif vmax > 0.0:
+        full = np.ma.masked_invalid(np.hstack([psi[:, :0:-1], psi]))
+        levels = _levels(psi)
+        if levels.size:
+            ax.contour(x, ys, full, levels=levels, colors=C_STREAM, linewidths=0.7,
+                       linestyles=["--" if v < 0 else "-" for v in levels], zorder=1)
+    else:
+        ax.text(0.5, 0.97, "no flow (interface at rest)", transform=ax.transAxes,
+                ha="center", va="top", fontsize=8)
+    fine = np.linspace(0.0, np.pi, 8 * flow.geometry.n + 1)
+    g = flow.geometry
+    y_f = g.spectral.interpolation(fine, "even") @ g.y
+    r_f = g.spectral.interpolation(fine, "odd") @ g.r
+    ax.fill(np.r_[r_f, -r_f[::-1]], np.r_[y_f, y_f[::-1]], color="#F2F2F2", zorder=0, lw=0)
+    ax.plot(np.r_[r_f, -r_f[::-1]], np.r_[y_f, y_f[::-1]], color=C_INTERFACE, lw=1.6,
+            zorder=3)
+    ax.add_patch(plt.Rectangle((0.0, 0.0), 1.0, 0.07, transform=ax.transAxes, zorder=6,
+                               facecolor="white", edgecolor="none", alpha=0.85))
+    ax.axvline(0.0, color="0.6", lw=0.6, ls=":", zorder=0)
+    length = 0.3 * size
+    ya, ra, vy, vr = _surface_arrows(snap, "u_n", "u_t", ARROWS)
+    _quiver(ax, -ra, ya, -vr, vy, length, C_VELOCITY, (0.09, 0.035),
+            "velocity |u| (left)")
+    if "tau_n" in snap and "tau_t" in snap:
+        ya, ra, ty, tr = _surface_arrows(snap, "tau_n", "tau_t", ARROWS)
+        _quiver(ax, ra, ya, tr, ty, length, C_TRACTION, (0.52, 0.035),
+                "electric traction |τ| (right)")
+    ax.set_xlim(-half, half)
+    ax.set_ylim(ys[0], ys[-1])
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (radial, mirrored: r = |x|)")
+    ax.set_ylabel("y (field axis)")
+    what = "streamlines" if psi is None else "streamfunction contours (dashed: ψ < 0)"
+    last = np.size(snaps["t"]) - 1
+    ax.set_title(f"flow at t = {snap['t']:g} (snapshot {k} of 0..{last}) — "
+                 f"{run_dir.name}\n{_wrap(run_label(config) or run_dir.name)}\n"
+                 f"{what}; left: interface velocity u_n n + u_t t; right: electric traction "
+                 f"τ_n n + τ_t t", fontsize=7.5)
+    return _save(fig, out)
