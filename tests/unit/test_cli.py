@@ -26,7 +26,7 @@ def fake_sim(monkeypatch, use_fake_registry):
     module.calls = []
     module.summary = {"status": "completed", "t_final": 10.0, "steps": 3}
 
-    def run_simulation(cfg, components, resolved, outdir, quiet=False):
+    def run_simulation(cfg, components, resolved, outdir, quiet=False, resume=False):
         module.calls.append((cfg, components, resolved, outdir, quiet))
         if isinstance(module.summary, BaseException):
             raise module.summary
