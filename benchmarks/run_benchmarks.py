@@ -148,7 +148,7 @@ def canonical(quick: bool):
     for name, over in cases.items():
         results[name] = run_case(name, over + every)
         print(name, results[name]["wall_s"], flush=True)
-    t_paper = 10.0 if quick else 30.0
+    t_paper = 2.0 if quick else 5.0
     paper_over = ["numerics.preset=paper", "geometry.n=60", "dynamics.method=Euler",
                   "dynamics.dt=0.01", "output.every=1.0"]
     results["paper"] = run_case("paper", paper_over, t_end=t_paper)
