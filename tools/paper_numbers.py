@@ -18,8 +18,9 @@ from ehdframe.simulation import run_simulation
 
 BASE = {
     "scene": "capsule",
+    # the paper's form of BEM-CM: no dilation of the membrane's free charge
     "field": {"model": "capacitor", "ca": 0.25, "sigma_r": 0.1, "eps_r": 1.0, "c_m": 50.0,
-              "g_m": 0.0},
+              "g_m": 0.0, "params": {"charge_convection": False}},
     "membrane": {"law": "skalak", "params": {"C": 1.0}},
     "bending": {"model": "helfrich", "kappa_b": 0.001},
     "dynamics": {"t_end": 3000.0},
