@@ -4,7 +4,10 @@ F(state) = d(state)/dt = 0 (zero interface velocity and a stationary electric st
 by a trust-region Gauss–Newton method (scipy.optimize.least_squares, finite-difference
 Jacobian) with two constraints for the two null directions of F: the volume (the integral of
 u . n vanishes identically, so any uniformly dilated stationary shape is stationary too) is
-held at the initial volume, and the centroid is pinned (translations along the axis).
+held at the initial volume, and the centroid is pinned (translations along the axis).  The
+spectral filter of the node velocity freezes the highest shape modes (sigma_k ~ 0): the time
+integration keeps them at their initial values, and so does the residual term
+(1 - sigma)(x - x_0), without which those modes would be a null space of F.
 ``continuation`` walks the electric capillary number up in steps, each solve starting from
 the previous shape (natural-parameter continuation; a fold, where no nearby root exists, stops
 it and is reported).
@@ -35,12 +38,21 @@ def solve_steady(sim: Simulation, state0: np.ndarray | None = None,
     state0 = sim.initial_state() if state0 is None else state0
     count = [0]
     volume0 = sim.initial.volume
+    n1 = sim.spectral.n + 1
+    if sim.filtered:
+        frozen_even = np.eye(n1) - sim.filter_even
+        frozen_odd = (np.eye(n1) - sim.filter_odd)[1:-1, 1:-1]
+    start = state0.copy()
 
     def residual(state):
         count[0] += 1
         rate = sim.rhs(0.0, state)
         geometry, _ = sim.unpack(state)
-        return np.append(rate, [geometry.centroid_y, geometry.volume / volume0 - 1.0])
+        extra = [geometry.centroid_y, geometry.volume / volume0 - 1.0]
+        if sim.filtered:
+            dy, dr = state[:n1] - start[:n1], state[n1:2 * n1 - 2] - start[n1:2 * n1 - 2]
+            extra = np.concatenate([extra, frozen_even @ dy, frozen_odd @ dr])
+        return np.append(rate, extra)
 
     sol = least_squares(residual, state0, xtol=tol, ftol=tol, gtol=tol, method="trf",
                         x_scale="jac")
