@@ -4,7 +4,8 @@
 scene: capsule
 geometry: {n: 32}
 fluid: {viscosity_ratio: 1.0, t_h: 1.0}
-field: {model: capacitor, ca: 0.45, sigma_r: 0.1, eps_r: 1.0, c_m: 50.0, g_m: 1.0}
+field: {model: capacitor, ca: 0.45, sigma_r: 0.1, eps_r: 1.0, c_m: 50.0, g_m: 1.0,
+        params: {charge_convection: false}}  # the paper's BEM-CM
 membrane: {law: skalak, params: {C: 1.0}}
 bending: {model: helfrich, kappa_b: 0.001}
 dynamics: {t_end: 1000.0, method: BDF, rtol: 1.0e-6, atol: 1.0e-9}
