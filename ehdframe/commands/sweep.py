@@ -83,8 +83,12 @@ def main(args: argparse.Namespace) -> int:
     from ehdframe.sweep.spec import load_sweep
 
     sweep = None
+    sets = list(args.set or [])
+    if not all(isinstance(s, str) for s in sets):  # argparse turns --set=-- into []
+        _err("--set: malformed override; expected key.path=value (e.g. geometry.n=64)")
+        return 2
     try:
-        sweep = load_sweep(args.file, args.output, args.set or [])
+        sweep = load_sweep(args.file, args.output, sets)
         if args.dry_run:
             return _dry_run(sweep)
         if args.workers and args.scheduler:

@@ -27,6 +27,7 @@ from pydantic import BaseModel
 from ehdframe import plugins
 from ehdframe.cli import main
 from ehdframe.config import ConfigError, load_config, resolve
+from ehdframe.config.loading import parse_yaml
 from ehdframe.config.schema import RunConfig
 from ehdframe.io.writer import STATUSES
 
@@ -38,10 +39,14 @@ FAST = 5.0
 #: (exception type, message fragment) of known bugs in ehdframe.config.loading (see the xfail
 #: tests below); everything else that escapes as an exception fails the property
 KNOWN_BUGS = ((RecursionError, ""), (TypeError, "unhashable type"),
-              (ValueError, "integer string conversion"))
+              (ValueError, "integer string conversion"),
+              (AttributeError, "'list' object has no attribute 'partition'"))
 #: known cosmetic bug: a YAML reader error (control character) adds a second line without a
 #: path, naming "<unicode string>" instead of the file
 KNOWN_BAD_LINE = re.compile(r'^  in "<unicode string>", position \d+$')
+#: known cosmetic bug: keys are not escaped in error paths, so a key holding a line break
+#: (for str.splitlines: \n, \x1e, \u2028, ...) splits its error line in two
+LINE_BREAKS = "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"
 
 # -- what the schema and the registry offer (introspected: the schema keeps growing) ---------------
 SECTIONS = {name: info.annotation for name, info in RunConfig.model_fields.items()
@@ -223,6 +228,19 @@ def check_validate(path: Path, sets: list[str]) -> None:
     assert (code2, out2) == (0, out), err2
 
 
+def keys_with_line_breaks(path: Path) -> bool:
+    """Whether the file's YAML has a mapping key containing a line break character."""
+    def walk(node) -> bool:
+        if isinstance(node, dict):
+            return any((isinstance(k, str) and any(c in k for c in LINE_BREAKS)) or walk(v)
+                       for k, v in node.items())
+        return isinstance(node, list) and any(walk(v) for v in node)
+    try:
+        return walk(parse_yaml(path.read_text(encoding="utf-8")))
+    except Exception:  # noqa: BLE001 - unreadable: no keys
+        return False
+
+
 def check_load_resolve(path: Path, sets: list[str]) -> None:
     try:
         cfg = load_config(path, sets)
@@ -232,6 +250,9 @@ def check_load_resolve(path: Path, sets: list[str]) -> None:
         if any(KNOWN_BAD_LINE.match(line) for line in lines):
             event("known bug: two-line YAML reader error")
             lines = [line for line in lines if not KNOWN_BAD_LINE.match(line)]
+        if keys_with_line_breaks(path):
+            event("known bug: line break in a key splits its error line")
+            return
         assert lines and all(LINE.match(line) for line in lines), str(exc)
     except Exception as exc:  # noqa: BLE001
         if not known_bug(exc):
@@ -338,6 +359,23 @@ def test_bug_reader_error_two_lines(tmp_path):
     path.write_text("scene: drop\x1f\n")
     code, _, err = run_validate(path, [])
     assert code == 2 and len(err.splitlines()) == 1
+
+
+@pytest.mark.xfail(strict=True, reason="BUG (cosmetic): keys are not escaped in error paths; a "
+                   "key with a line break (\\x1e, \\u2028, \\n) splits its error line")
+def test_bug_line_break_in_key(tmp_path):
+    path = tmp_path / "key.yaml"
+    path.write_text('scene: drop\ngeometry: {"a\\x1eb": 1}\n')
+    code, _, err = run_validate(path, [])
+    assert code == 2 and len(err.splitlines()) == 1, err
+
+
+@pytest.mark.xfail(strict=True, reason="BUG: argparse turns --set=-- into [] (a list), which "
+                   "parse_override calls .partition on (AttributeError)")
+def test_bug_set_double_dash(tmp_path):
+    path = tmp_path / "run.yaml"
+    path.write_text("scene: drop\n")
+    assert run_validate(path, ["--"])[0] == 2
 
 
 @pytest.mark.xfail(strict=True, reason="BUG: an integer literal of more than 4300 digits raises "

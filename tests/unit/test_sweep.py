@@ -148,6 +148,8 @@ def test_cli_errors_exit_2(tmp_path, capsys):
     assert "--scheduler needs --executor dask" in capsys.readouterr().err
     assert cmd(path, "--set", "geometry.n=2") == 2
     assert "geometry.n: 2 — out of range" in capsys.readouterr().err
+    assert cmd(path, "--set=--") == 2
+    assert "--set: malformed override" in capsys.readouterr().err
 
 
 def test_dask_missing_falls_back_to_local(tmp_path, monkeypatch, capsys):
@@ -315,16 +317,19 @@ def test_dask_sweep_survives_a_killed_worker_and_resumes(tmp_path, monkeypatch):
     outcome = sweep_runner.run_sweep(sweep, executor="dask", workers=2)
     assert outcome.executor == "dask" and sorted(outcome.ran) == list(range(8))
     rows = read_results(out)
+    report = [(r["index"], r["status"], r["message"]) for r in rows]
     assert [r["index"] for r in rows] == [str(i) for i in range(8)]
-    assert all(r["status"] in STATUSES for r in rows)
-    assert rows[3]["status"] == "failed" and rows[3]["message"].startswith("worker died")
-    assert [r["status"] for i, r in enumerate(rows) if i != 3] == ["completed"] * 7
+    assert all(r["status"] in STATUSES for r in rows), report
+    assert rows[3]["status"] == "failed" and rows[3]["message"].startswith("worker died"), report
+    assert [r["status"] for i, r in enumerate(rows) if i != 3] == ["completed"] * 7, report
     assert not (sweep.points[3].run_dir / "summary.json").exists()
     # resume: only the point whose worker died runs again
     monkeypatch.delenv(sweep_runner.TEST_CRASH_ENV)
     outcome = sweep_runner.run_sweep(load_sweep(path, out), executor="dask", workers=2)
     assert outcome.ran == [3] and sorted(outcome.skipped) == [0, 1, 2, 4, 5, 6, 7]
-    assert outcome.ok and [r["status"] for r in read_results(out)] == ["completed"] * 8
+    rows = read_results(out)
+    assert outcome.ok and [r["status"] for r in rows] == ["completed"] * 8, \
+        [(r["index"], r["status"], r["message"]) for r in rows]
 
 
 def test_unreachable_scheduler_is_a_user_error(tmp_path):
