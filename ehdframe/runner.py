@@ -40,7 +40,7 @@ class Runner:
         if resume:
             try:
                 self.saved = checkpoint.load(outdir)
-            except (OSError, ValueError, EOFError) as exc:
+            except Exception as exc:  # missing, truncated or corrupt: never a traceback
                 raise ConfigError(f"--resume: no usable checkpoint in {str(outdir)!r} ({exc})") from None
             self.writer = RunWriter(outdir, resume_at=self.saved["runner"]["t"])
         else:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import reprlib
 import typing
 
 import math
@@ -31,6 +32,12 @@ def _no_duplicates(loader: _Loader, node: yaml.MappingNode, deep: bool = False) 
     seen = set()
     for key_node, _ in node.value:
         key = loader.construct_object(key_node, deep=deep)
+        try:
+            hash(key)
+        except TypeError:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"a mapping key must be a scalar, not {type(key).__name__}",
+                key_node.start_mark) from None
         if key in seen:
             raise yaml.constructor.ConstructorError(
                 None, None, f"duplicate key {key!r}", key_node.start_mark)
@@ -43,12 +50,18 @@ _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _no_dupl
 
 def parse_yaml(text: str, source: str = "<string>") -> Any:
     """``yaml.safe_load`` (plus YAML 1.2 floats); syntax errors become ConfigError."""
+    if text.count("*") > 1000:  # aliases can expand exponentially ("billion laughs")
+        raise ConfigError(f"{source}: more than 1000 YAML aliases; not accepted in a config")
     try:
         return yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
+    except RecursionError:
+        raise ConfigError(f"{source}: YAML nested too deeply") from None
+    except ValueError as exc:  # e.g. an integer literal beyond Python's digit limit
+        raise ConfigError(f"{source}: YAML value not accepted: {exc}") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
-        problem = getattr(exc, "problem", None) or str(exc)
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise ConfigError(f"{where}: YAML syntax error: {problem}") from None
 
 
@@ -74,6 +87,8 @@ _KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_\-]*$")
 
 def parse_override(text: str) -> tuple[list[str], Any]:
     """``"a.b.c=value"`` -> (["a", "b", "c"], yaml value)."""
+    if not isinstance(text, str):
+        raise ConfigError(f"--set {text!r}: malformed override; expected key.path=value")
     key, sep, raw = text.partition("=")
     parts = key.strip().split(".")
     if not sep or not all(_KEY.match(p) for p in parts):
@@ -129,10 +144,23 @@ def allowed_text(name: str, info: Any) -> str:
     return ", ".join(bounds)
 
 
+def _key_text(key: Any) -> str:
+    """A path part as printed: plain when it is a printable non-empty name, else its repr
+    (so a key with a newline or control character cannot split an error line)."""
+    text = str(key)
+    return text if text and text.isprintable() and text.strip() == text else repr(text)
+
+
+_SHORT = reprlib.Repr()  # bounded repr: a huge (or alias-expanded) input is never printed whole
+_SHORT.maxstring = _SHORT.maxother = 60
+_SHORT.maxlist = _SHORT.maxtuple = _SHORT.maxdict = 6
+_SHORT.maxlevel = 3
+
+
 def _value_repr(value: Any) -> str:
     if isinstance(value, float) and not math.isfinite(value):
         return str(value)
-    text = repr(value)
+    text = _SHORT.repr(value)
     return text if len(text) <= 60 else text[:57] + "..."
 
 
@@ -144,7 +172,7 @@ def format_validation_error(exc: ValidationError, model: type[BaseModel] | None 
     """
     lines = []
     for err in exc.errors(include_url=False):
-        loc = [str(k) for k in err["loc"]]
+        loc = [_key_text(k) for k in err["loc"]]
         head = (paths or {}).get(loc[0]) if loc else None
         path = head or ".".join(p for p in [prefix, *loc] if p)
         owner, info = _field_at(model, err["loc"])

@@ -38,9 +38,7 @@ FAST = 5.0
 
 #: (exception type, message fragment) of known bugs in ehdframe.config.loading (see the xfail
 #: tests below); everything else that escapes as an exception fails the property
-KNOWN_BUGS = ((RecursionError, ""), (TypeError, "unhashable type"),
-              (ValueError, "integer string conversion"),
-              (AttributeError, "'list' object has no attribute 'partition'"))
+KNOWN_BUGS = ()  # all six found by this file are fixed; their tests stay below
 #: known cosmetic bug: a YAML reader error (control character) adds a second line without a
 #: path, naming "<unicode string>" instead of the file
 KNOWN_BAD_LINE = re.compile(r'^  in "<unicode string>", position \d+$')
@@ -336,24 +334,18 @@ def test_random_valid_drop_runs(workdir, cfg):
 
 
 # -- known bugs in ehdframe.config.loading (reported; flip to plain tests once fixed) --------------
-@pytest.mark.xfail(strict=True, reason="BUG: deeply nested YAML raises RecursionError out of "
-                   "parse_yaml (only yaml.YAMLError is caught)")
 def test_bug_deep_nesting(tmp_path):
     path = tmp_path / "deep.yaml"
     path.write_text("scene: drop\nfield: {params: {k: " + "[" * 3000 + "]" * 3000 + "}}\n")
     assert run_validate(path, [])[0] == 2
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: an unhashable mapping key ({[a]: 1}) raises "
-                   "TypeError in the duplicate-key check of the YAML loader")
 def test_bug_unhashable_key(tmp_path):
     path = tmp_path / "key.yaml"
     path.write_text("scene: drop\ngeometry: {[a]: 1}\n")
     assert run_validate(path, [])[0] == 2
 
 
-@pytest.mark.xfail(strict=True, reason="BUG (cosmetic): a YAML reader error gives a second "
-                   "error line without a path, naming '<unicode string>' instead of the file")
 def test_bug_reader_error_two_lines(tmp_path):
     path = tmp_path / "ctrl.yaml"
     path.write_text("scene: drop\x1f\n")
@@ -361,8 +353,6 @@ def test_bug_reader_error_two_lines(tmp_path):
     assert code == 2 and len(err.splitlines()) == 1
 
 
-@pytest.mark.xfail(strict=True, reason="BUG (cosmetic): keys are not escaped in error paths; a "
-                   "key with a line break (\\x1e, \\u2028, \\n) splits its error line")
 def test_bug_line_break_in_key(tmp_path):
     path = tmp_path / "key.yaml"
     path.write_text('scene: drop\ngeometry: {"a\\x1eb": 1}\n')
@@ -370,16 +360,12 @@ def test_bug_line_break_in_key(tmp_path):
     assert code == 2 and len(err.splitlines()) == 1, err
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: argparse turns --set=-- into [] (a list), which "
-                   "parse_override calls .partition on (AttributeError)")
 def test_bug_set_double_dash(tmp_path):
     path = tmp_path / "run.yaml"
     path.write_text("scene: drop\n")
     assert run_validate(path, ["--"])[0] == 2
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: an integer literal of more than 4300 digits raises "
-                   "ValueError (int max str digits) out of the YAML loader")
 def test_bug_huge_integer_literal(tmp_path):
     path = tmp_path / "int.yaml"
     path.write_text("scene: drop\ngeometry: {n: " + "9" * 5000 + "}\n")
