@@ -47,6 +47,21 @@ class Runner:
             self.writer = RunWriter(outdir)
             self.writer.write_config(resolved)
 
+    #: a run whose last STALL_STEPS steps advanced less than STALL_FRACTION * t_H is at a
+    #: numerical singularity (the seed paper's "breakup"): the step size has collapsed
+    STALL_STEPS, STALL_FRACTION = 500, 1e-3
+
+    def _check_progress(self, steps: int, t: float) -> None:
+        history = self.__dict__.setdefault("_times", [])
+        history.append(t)
+        if len(history) > self.STALL_STEPS:
+            history.pop(0)
+            advanced = t - history[0]
+            if advanced < self.STALL_FRACTION * self.sim.t_h:
+                raise NumericalFailure(
+                    f"time step collapsed at t = {t:.6g} (last {self.STALL_STEPS} steps advanced "
+                    f"{advanced:.3g}): numerical singularity", "breakup")
+
     def _request_stop(self, signum, frame):
         if self.stop_requested and signum == signal.SIGINT:
             raise KeyboardInterrupt
@@ -145,6 +160,7 @@ class Runner:
                                            f"{message_step}", "failed")
                 steps += 1
                 t, state = solver.t, solver.y
+                self._check_progress(steps, t)
                 rate = (state - y_old) / max(t - t_old, 1e-300)
                 sim.check(t, state, rate)
                 dense = None
