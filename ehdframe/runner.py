@@ -156,8 +156,11 @@ class Runner:
                 t_old, y_old = solver.t, solver.y.copy()
                 message_step = solver.step()
                 if solver.status == "failed":
+                    # a step size below the spacing of floats is the collapse of the time step
+                    # at a numerical singularity, like the stall detected below
+                    kind = "breakup" if "step size" in str(message_step) else "failed"
                     raise NumericalFailure(f"integrator failed at t = {solver.t:.6g}: "
-                                           f"{message_step}", "failed")
+                                           f"{message_step}", kind)
                 steps += 1
                 t, state = solver.t, solver.y
                 self._check_progress(steps, t)
