@@ -189,6 +189,10 @@ class Simulation:
         if geometry.min_neck_radius < 0.02:
             raise NumericalFailure(f"neck pinched (r_min = {geometry.min_neck_radius:.3g}) at "
                                    f"t = {t:.6g}", "breakup")
+        drift = geometry.volume / self.initial.volume - 1.0
+        if abs(drift) > 1e-2:
+            raise NumericalFailure(f"volume drifted by {100 * drift:.2g} % by t = {t:.6g}: the "
+                                   "shape is no longer resolved (raise geometry.n)", "failed")
         speed = np.abs(rate[: 2 * geometry.n]).max() * self.t_h
         if speed > 1e3:
             raise NumericalFailure(f"runaway interface velocity ({speed:.3g}) at t = {t:.6g}",
