@@ -158,9 +158,12 @@ class Runner:
                 if solver.status == "failed":
                     # a step size below the spacing of floats is the collapse of the time step
                     # at a numerical singularity, like the stall detected below
-                    kind = "breakup" if "step size" in str(message_step) else "failed"
+                    # (unless the right-hand side itself is no longer finite: NaN is a failure)
+                    finite = np.all(np.isfinite(self._rhs(solver.t, solver.y)))
+                    kind = "breakup" if finite and "step size" in str(message_step) else "failed"
+                    what = "" if finite else " (non-finite right-hand side)"
                     raise NumericalFailure(f"integrator failed at t = {solver.t:.6g}: "
-                                           f"{message_step}", kind)
+                                           f"{message_step}{what}", kind)
                 steps += 1
                 t, state = solver.t, solver.y
                 self._check_progress(steps, t)
