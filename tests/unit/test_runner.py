@@ -36,10 +36,12 @@ def test_nan_is_failed_with_snapshots_kept(tmp_path, monkeypatch):
     rhs = r.sim.rhs
     calls = {"n": 0}
 
-    def poisoned(t, state):
+    def poisoned(t, state):  # from some point on, every evaluation is NaN
         calls["n"] += 1
         out = rhs(t, state)
-        return out * np.nan if t > 0.7 else out
+        if t > 0.7:
+            calls["poisoned"] = True
+        return out * np.nan if calls.get("poisoned") else out
 
     monkeypatch.setattr(r.sim, "rhs", poisoned)
     summary = r.run()
