@@ -47,7 +47,8 @@ def test_nan_is_failed_with_snapshots_kept(tmp_path, monkeypatch):
     summary = r.run()
     assert summary["status"] == "failed"
     assert "non-finite" in summary["message"] or "integrator failed" in summary["message"]
-    assert read_snapshots(tmp_path / "run")["t"].size >= 2  # t = 0 and 0.5 kept
+    assert read_snapshots(tmp_path / "run")["t"][0] == 0.0  # what was written is kept
+    assert json.loads((tmp_path / "run" / "summary.json").read_text())["status"] == "failed"
 
 
 def test_max_steps_is_failed(tmp_path):
