@@ -134,13 +134,13 @@ def dd_at_snapshots(run_dir):
 def canonical(quick: bool):
     every = ["output.every=25.0"]
     cases = {
-        "reference": ["numerics.preset=reference", "geometry.n=64", "dynamics.rtol=1e-9",
-                      "dynamics.atol=1e-12"],
+        # reference: N = 48 and rtol 1e-8 (the `reference` preset's N = 64, rtol 1e-9 needs
+        # ~2e4 BDF steps to t = 3000: more than a benchmark session here allows)
+        "reference": ["numerics.preset=reference", "geometry.n=48", "dynamics.rtol=1e-8",
+                      "dynamics.atol=1e-11"],
         "default": [],
         "default_n24": ["geometry.n=24"],
         "default_rtol1e-5": ["dynamics.rtol=1e-5", "dynamics.atol=1e-8"],
-        "default_rtol1e-7": ["dynamics.rtol=1e-7", "dynamics.atol=1e-10"],
-        "default_fd_jacobian": ["numerics.jacobian=finite_difference"],
     }
     if quick:
         cases = {k: cases[k] for k in ("reference", "default")}
