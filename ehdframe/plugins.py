@@ -25,6 +25,7 @@ DEFAULT_PLUGINS = (
     "ehdframe.models.bending.helfrich",
     "ehdframe.models.scenes.drop",
     "ehdframe.models.scenes.capsule",
+    "ehdframe.models.scenes.vesicle",
     "ehdframe.models.membranes.skalak",
     "ehdframe.models.membranes.neo_hookean",
     "ehdframe.models.membranes.mooney_rivlin",
