@@ -50,6 +50,12 @@ def surface_charge_transport(geometry, q, u_n, u_t, v_t):
     return -flux - q * 2.0 * g.mean_curvature * u_n + v_t * g.d_ds(q, "even")
 
 
+def relabel_rate(geometry, f, u_t, v_t):
+    """(v_t - u_t) df/ds: rate of a material field at nodes that slide along the membrane with
+    v_t relative to its material velocity u_t (zero for capsules, whose nodes are material)."""
+    return (v_t - u_t) * geometry.d_ds(f, "even")
+
+
 def pack_result(field: SurfaceField, ca: float, eps_r: float, phi_m: np.ndarray | None,
                 dstate_dt: np.ndarray, **extra) -> ElectricResult:
     """ElectricResult with the Maxwell traction of ``field``."""

@@ -22,7 +22,7 @@ from pydantic import Field
 from ehdframe import hookimpl
 from ehdframe.interfaces import ElectrostaticsModel
 from ehdframe.models.electrostatics._common import (MembraneModelParams, pack_result,
-                                                    surface_charge_transport)
+                                                    relabel_rate, surface_charge_transport)
 
 
 class CapacitorParams(MembraneModelParams):
@@ -56,10 +56,14 @@ class Capacitor(ElectrostaticsModel):
 
 
     def transport(self, geometry, state, u_n, u_t, v_t):
-        if not self.params.charge_convection:
-            return None
-        rate = np.zeros_like(state)
-        rate[1] = surface_charge_transport(geometry, state[1], u_n, u_t, v_t)
+        """phi_m and q belong to membrane material points: relabelled at sliding nodes
+        (vesicles), and q diluted by stretching when charge_convection is on."""
+        rate = np.empty_like(state)
+        rate[0] = relabel_rate(geometry, state[0], u_t, v_t)
+        if self.params.charge_convection:
+            rate[1] = surface_charge_transport(geometry, state[1], u_n, u_t, v_t)
+        else:
+            rate[1] = relabel_rate(geometry, state[1], u_t, v_t)
         return rate
 
 

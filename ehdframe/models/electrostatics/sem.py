@@ -12,7 +12,8 @@ import numpy as np
 
 from ehdframe import hookimpl
 from ehdframe.interfaces import ElectrostaticsModel
-from ehdframe.models.electrostatics._common import MembraneModelParams, pack_result
+from ehdframe.models.electrostatics._common import (MembraneModelParams, pack_result,
+                                                    relabel_rate)
 
 
 class Sem(ElectrostaticsModel):
@@ -32,6 +33,11 @@ class Sem(ElectrostaticsModel):
         field = operators.transmission(p.sigma_r).fields(phi_m=phi_m)
         dphi = (field.e_n_out - p.g_m * phi_m) / p.c_m
         return pack_result(field, p.ca, p.eps_r, phi_m, dphi[None, :])
+
+
+    def transport(self, geometry, state, u_n, u_t, v_t):
+        """phi_m belongs to membrane material points: relabelled at sliding nodes (vesicles)."""
+        return relabel_rate(geometry, state[0], u_t, v_t)[None, :]
 
 
 @hookimpl
