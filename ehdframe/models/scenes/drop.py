@@ -33,11 +33,17 @@ class Drop(Scene):
         return f_n, np.zeros_like(f_n), {}
 
     def node_velocity(self, geometry, u_y, u_r):
-        g, sp = geometry, geometry.spectral
-        u_n = u_y * g.n_y + u_r * g.n_r
-        growth = g.curvature_s * u_n * g.metric + REDISTRIBUTION_RATE * g.metric
-        w = -(sp.antiderivative_even @ growth)  # mean removed inside the antiderivative
-        return u_n * g.n_y + w * g.t_y, u_n * g.n_r + w * g.t_r
+        return equal_arclength_velocity(geometry, u_y, u_r)
+
+
+def equal_arclength_velocity(geometry, u_y, u_r):
+    """Normal fluid velocity plus the equal-arc-length tangential velocity w (module docstring);
+    shared by every scene whose nodes are not material (drops, vesicles)."""
+    g, sp = geometry, geometry.spectral
+    u_n = u_y * g.n_y + u_r * g.n_r
+    growth = g.curvature_s * u_n * g.metric + REDISTRIBUTION_RATE * g.metric
+    w = -(sp.antiderivative_even @ growth)  # mean removed inside the antiderivative
+    return u_n * g.n_y + w * g.t_y, u_n * g.n_r + w * g.t_r
 
 
 @hookimpl

@@ -63,11 +63,10 @@ from ehdframe import hookimpl
 from ehdframe.errors import ConfigError
 from ehdframe.interfaces import Scene
 from ehdframe.models.bending.helfrich import Helfrich
+from ehdframe.models.scenes.drop import equal_arclength_velocity
 
 #: rate beta of the area and volume corrections, per unit kinematic time
 AREA_RELAXATION_RATE = 1.0
-#: relaxation rate of the arc-length redistribution (as the drop's), per unit kinematic time
-REDISTRIBUTION_RATE = 1.0
 #: relative singular-value cutoff of the tension solve
 TENSION_RCOND = 1e-10
 #: cosine modes of the tension (and of the divergence constraint) left out at the top
@@ -198,13 +197,8 @@ class Vesicle(Scene):
         return u_y, u_r, {"tension": sigma, "volume_fix": np.full_like(sigma, fix)}
 
     def node_velocity(self, geometry, u_y, u_r):
-        """Normal fluid velocity plus the equal-arc-length tangential velocity w (drop.py):
-        w' = mean(K_s u_n |x'|) - K_s u_n |x'| + b (mean|x'| - |x'|), w(0) = 0."""
-        g, sp = geometry, geometry.spectral
-        u_n = u_y * g.n_y + u_r * g.n_r
-        growth = g.curvature_s * u_n * g.metric + REDISTRIBUTION_RATE * g.metric
-        w = -(sp.antiderivative_even @ growth)  # mean removed inside the antiderivative
-        return u_n * g.n_y + w * g.t_y, u_n * g.n_r + w * g.t_r
+        """Normal fluid velocity plus the drop's equal-arc-length tangential velocity."""
+        return equal_arclength_velocity(geometry, u_y, u_r)
 
 
 @hookimpl
