@@ -18,10 +18,11 @@ Cases (drop scene, lambda = 1, quasi-static fields, default BDF):
   and ends ``breakup``: "nodes collapsed" at t = 0.390 (N = 32: 0.384), DD = -0.82.  Onset
   (N = 24): steady at Ca = 0.7 (DD = -0.326) and 0.725 (-0.390), none at 0.75 and 0.8: Ca_c in
   (0.725, 0.75) (``continuation`` in Ca 'succeeds' at 0.8 with residual 1.9e-3, DD = -0.566:
-  not a steady state, the success bound 1e3 sqrt(tol) is loose).  At Ca = 0.75 - 5 and at N = 16 for Ca = 10, 20 the same flattening ends
-  ``failed`` ("volume drifted by 1 %: the shape is no longer resolved (raise geometry.n)"),
-  whichever check fires first; raising N does not help (Ca = 2: N = 16, 24, 32, 64 fail at
-  t = 2.90, 3.00, 3.11, 3.23) -- the strict xfail below.
+  not a steady state, the success bound 1e3 sqrt(tol) is loose).  At Ca = 0.75 - 5, and at
+  N = 16 for Ca = 10, 20, the same flattening ends ``failed`` ("volume drifted by 1 %: the
+  shape is no longer resolved (raise geometry.n)"), whichever check fires first; raising N
+  does not help (Ca = 2: N = 16, 24, 32, 64 fail at t = 2.90, 3.00, 3.11, 3.23) -- the strict
+  xfail below.
 * (slow, strict xfail) leaky sigma_r = 10, eps_r = 1 at Ca = 3 -- the brief's case -- trips no
   breakup criterion: it stretches into a cylinder and, since commit 15002fc, ends ``failed``
   ("volume drifted by 1.1 % by t = 16.3 ... raise geometry.n"; Ca = 1: t = 19.6), DD = 0.958.
