@@ -5,7 +5,8 @@ References (``ehdframe.analytic.stokes_sphere``):
   the surface velocity is u_n = U_n P_l, u_t = U_t dP_l/dtheta, (U_n, U_t) = M_l(lambda)
   (F_n, F_t) (``lamb_mobility``; l = 2 also through ``lamb_surface_velocity``).
 * Hadamard–Rybczynski: a net force F applied as the normal traction (3F/(4 pi)) cos(theta)
-  translates the drop at U = F (1 + lambda)/(2 pi (2 + 3 lambda)) (``hadamard_rybczynski_velocity``).
+  translates the drop at U = F (1 + lambda)/(2 pi (2 + 3 lambda))
+  (``hadamard_rybczynski_velocity``).
 * Drop relaxation (surface tension, no field): the P2 mode decays at
   k = 40 (1 + lambda)/((2 lambda + 3)(19 lambda + 16)) (``drop_p2_relaxation_rate``).
 * Any lambda, any closed shape: the flow is volume conserving (Int u . n dS = 0) and the
