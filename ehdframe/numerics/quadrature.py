@@ -88,19 +88,6 @@ class TargetQuadrature(_Interpolating):
         self.offsets = np.concatenate([off_left, off_right], axis=1)
         self.weights = np.concatenate([lo[:, None] * w, (np.pi - lo)[:, None] * w], axis=1)
 
-    @property
-    def size(self) -> int:
-        return self.points.shape[1]
-
-    @cached_property
-    def interp_even(self) -> np.ndarray:
-        """(N+1, Q, N+1): nodal values of an even field -> values at the points."""
-        return self.spectral.interpolation(self.points, "even")
-
-    @cached_property
-    def interp_odd(self) -> np.ndarray:
-        return self.spectral.interpolation(self.points, "odd")
-
 
 @dataclass
 class PanelQuadrature(_Interpolating):
