@@ -8,7 +8,7 @@ References:
   20 pi mu a^3 E/3) whatever lambda, since the inner fluid is then at rest, and the surface
   velocity is linear, u = Ca B + M_2(lambda) F, so B = M_2(lambda) (5, 5/2) with Lamb's
   mobility M_2 (``lamb_mobility(2, lam)``), which simplifies to the above (lambda = 1: B = u_inf).
-* Drop (Taylor 1932): with the capillary traction -4 eps P2, steady u_n = 0 gives
+* Drop (Taylor 1934): with the capillary traction -4 eps P2, steady u_n = 0 gives
   eps = Ca B_n / (4 M_2[0, 0]) and D = 3 eps / 4 = (3/2) Ca (19 lambda + 16)/(16 lambda + 16).
 * Capsule (linear membrane on the reference sphere, Barthes-Biesel & Rallison 1981 in this
   geometry): displacement a_n P2 n + a_t dP2/dtheta t, elastic traction E (a_n, a_t)
@@ -24,10 +24,12 @@ Steady states by ``ehdframe.steady.solve_steady`` / ``continuation(..., componen
 with ``numerics.filter: false``: the steady solver's residual uses the filtered node
 velocity, and (before commit 4ea89e9) the filter's near-null top modes made it converge to
 spurious "steady" shapes with |u_n| ~ 1e-2 (N = 32, lambda = 0, Ca = 0.01: D = 0.00094 instead
-of 0.01516, reported as success); the filter does nothing useful for a steady drop.
+of 0.01516, reported as success).  That commit pins those modes to the starting shape; a
+steady shape needs neither the filter nor the pins.
 
 Measured:
-* sphere: |u - Ca B| <= 1.3e-13 for lambda in {0, 0.1, 1, 5, 100} (N = 24; bound 1e-10).
+* sphere (Ca = 0.37): |u - Ca B| = 1.7e-12, 1.3e-12, 4e-15, 2.5e-13, 2e-14 for lambda = 0, 0.1,
+  1, 5, 100 (N = 24; bound 1e-10).
 * Taylor, N = 12 (identical to 8 digits at N = 16): D / D_Taylor - 1 at Ca = 0.0025, 0.005,
   0.01 = (2.68e-3, 5.38e-3, 1.089e-2) lambda = 0; (4.34e-3, 8.79e-3, 1.805e-2) lambda = 1;
   (5.36e-3, 1.088e-2, 2.247e-2) lambda = 5: the second-order term, linear in Ca; the
@@ -249,11 +251,14 @@ def test_capsule_transient_small_deformation(lam, tmp_path):
 #: Ca_c or None).  Measured, |D/D_ref - 1| over 10 equal steps 0.01 ... 0.9 Ca_c:
 #: lambda = 0.1: N = 16 max 2.3e-3 (at Ca = 0.01; <= 8.6e-4 beyond); lambda = 5: N = 16 2.0e-3
 #: (<= 1e-3 beyond); lambda = 10: N = 16 7.7e-3 at Ca = 0.01 (the refdata offset, see above),
-#: <= 3.7e-3 beyond.  lambda = 0 (bubble; pointed ends, algebraic convergence in N): at
-#: 0.9 Ca_c = 0.263 D/D_ref - 1 = -1.79e-2 (N = 24), -1.67e-2 (N = 32), -9.5e-3 (N = 48),
-#: see BRANCH_N for the N used; the residual there is 1e-4 / 5e-5 / 2e-5 (not a root: the
-#: volume-flux error of the under-resolved tips; with a Lagrange multiplier for it the root is
-#: exact, 1e-14, and D the same to 3e-5).
+#: <= 3.9e-3 beyond (~1.5 min each).  lambda = 0 (bubble; pointed ends, algebraic convergence
+#: in N): at 0.9 Ca_c = 0.263 D/D_ref - 1 = -1.79e-2 (N = 24), -1.67e-2 (N = 32), -9.5e-3
+#: (N = 48), -5.5e-3 (N = 64); at 0.857 Ca_c: -1.4e-2, -9.3e-3, -3.2e-3, -1.0e-3; at 0.81 Ca_c:
+#: N = 48 -3.2e-4, N = 64 -1.2e-5.  So N = 24 up to 0.8 Ca_c (|err| <= 6e-4), then N = 64
+#: (~6 min per solve on the loaded machine, ~20 min in all).  The residual at 0.9 Ca_c is
+#: 1.3e-4 / 5e-5 / 2e-5 / 8e-6 (N = 24 ... 64), not a root: the volume-flux error of the
+#: under-resolved tips; with a Lagrange multiplier for it the root is exact (1e-14) and D the
+#: same to 3e-5.  N = 24 time integration at 0.263 finds no steady state (runaway, t = 123).
 BRANCH_N = {"0": (24, 64), "0.1": (16, None), "5": (16, None), "10": (16, None)}
 BRANCH_REFINE_AT = 0.8
 
