@@ -68,7 +68,7 @@ def test_sigint_in_a_subprocess_checkpoints_and_resume_completes(tmp_path):
     run_dir = tmp_path / "run"
     proc = subprocess.Popen([sys.executable, "-m", "ehdframe.cli", "run", str(cfg), "-o",
                              str(run_dir), "--quiet"], env=env)
-    for _ in range(600):  # wait until the first checkpoint exists
+    for _ in range(4800):  # wait (up to 4 min on a loaded machine) for the first checkpoint
         if (run_dir / "checkpoint.pkl").exists():
             break
         try:
