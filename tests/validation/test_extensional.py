@@ -257,9 +257,9 @@ def test_capsule_transient_small_deformation(lam, tmp_path):
 #: N = 48 -3.2e-4, N = 64 -1.2e-5.  So N = 24 up to 0.8 Ca_c (|err| <= 6e-4), then N = 64:
 #: test errors -2.4e-3 (Ca = 0.01) and <= 5.7e-4 up to 0.61 Ca_c (N = 24); -3.6e-5, +1.7e-5,
 #: -5.5e-3 at 0.71, 0.80, 0.90 Ca_c (N = 64); 12.7 min on the (then lightly) loaded machine.
-#: The residual at 0.9 Ca_c is 1.3e-4 / 5e-5 / 2e-5 / 8e-6 (N = 24 ... 64), not a root: the volume-flux error of the
-#: under-resolved tips; with a Lagrange multiplier for it the root is exact (1e-14) and D the
-#: same to 3e-5.  N = 24 time integration at 0.263 finds no steady state (runaway, t = 123).
+#: The residual at 0.9 Ca_c is 1.3e-4 / 5e-5 / 2e-5 / 8e-6 (N = 24 ... 64), not a root: the
+#: volume-flux error of the under-resolved tips; with a Lagrange multiplier for it the root is
+#: exact (1e-14) and D the same to 3e-5.  N = 24 time integration at 0.263 finds no steady state (runaway, t = 123).
 BRANCH_N = {"0": (24, 64), "0.1": (16, None), "5": (16, None), "10": (16, None)}
 BRANCH_REFINE_AT = 0.8
 
