@@ -259,7 +259,8 @@ def test_capsule_transient_small_deformation(lam, tmp_path):
 #: -5.5e-3 at 0.71, 0.80, 0.90 Ca_c (N = 64); 12.7 min on the (then lightly) loaded machine.
 #: The residual at 0.9 Ca_c is 1.3e-4 / 5e-5 / 2e-5 / 8e-6 (N = 24 ... 64), not a root: the
 #: volume-flux error of the under-resolved tips; with a Lagrange multiplier for it the root is
-#: exact (1e-14) and D the same to 3e-5.  N = 24 time integration at 0.263 finds no steady state (runaway, t = 123).
+#: exact (1e-14) and D the same to 3e-5.  N = 24 time integration at 0.263 finds no steady
+#: state (runaway, t = 123).
 BRANCH_N = {"0": (24, 64), "0.1": (16, None), "5": (16, None), "10": (16, None)}
 BRANCH_REFINE_AT = 0.8
 
