@@ -197,6 +197,11 @@ class Runner:
 
     def _finish(self, status, message, t, state, steps, wall0) -> dict:
         geometry, _ = self.sim.unpack(state)
+        dd = geometry.deformation  # the final state counts in the extremes too
+        if dd > self.stats["dd_max"]:
+            self.stats.update(dd_max=dd, t_dd_max=t)
+        if dd < self.stats["dd_min"]:
+            self.stats.update(dd_min=dd, t_dd_min=t)
         volume0 = self.sim.initial.volume
         summary = {"status": status, "message": message, "t_final": t, "steps": steps,
                    "wall_s": time.perf_counter() - wall0, "dd_final": geometry.deformation,

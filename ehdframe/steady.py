@@ -33,8 +33,10 @@ class SteadyResult:
 
 
 def solve_steady(sim: Simulation, state0: np.ndarray | None = None,
-                 tol: float = 1e-11) -> SteadyResult:
-    """Root of sim.rhs from ``state0`` (default: the initial state)."""
+                 tol: float = 1e-11, max_evaluations: int = 5000) -> SteadyResult:
+    """Root of sim.rhs from ``state0`` (default: the initial state); at most
+    ``max_evaluations`` residual evaluations (Jacobian columns excluded), so a fold cannot
+    make it run for hundreds of seconds."""
     state0 = sim.initial_state() if state0 is None else state0
     count = [0]
     volume0 = sim.initial.volume
@@ -55,7 +57,8 @@ def solve_steady(sim: Simulation, state0: np.ndarray | None = None,
         return np.append(rate, extra)
 
     sol = least_squares(residual, state0, xtol=tol, ftol=tol, gtol=tol, method="trf",
-                        x_scale="jac")
+                        x_scale="jac",
+                        max_nfev=max_evaluations)
     rate = sim.rhs(0.0, sol.x)
     geometry, _ = sim.unpack(sol.x)
     res = float(np.abs(rate).max())
