@@ -38,8 +38,8 @@ def apply_preset(data: Any) -> Any:
         return data
     numerics = data.get("numerics")
     name = numerics.get("preset", "default") if isinstance(numerics, dict) else "default"
-    preset = PRESETS.get(name)
-    if preset is None:  # the schema reports the bad name
+    preset = PRESETS.get(name) if isinstance(name, str) else None
+    if preset is None:  # the schema reports the bad name or type
         return data
     out = dict(data)
     for section, values in preset.items():

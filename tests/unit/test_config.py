@@ -237,3 +237,11 @@ def test_docgen_check(tmp_path):
     assert docgen.main(["--check", "--path", str(path)]) == 1
     assert docgen.main(["--path", str(path)]) == 0
     assert docgen.main(["--check", "--path", str(path)]) == 0
+
+
+@pytest.mark.parametrize("preset", [[], {"a": 1}, 3, None])
+def test_preset_of_the_wrong_type_is_a_config_error(preset):
+    """A non-string preset must not reach the preset table lookup (found by the fuzzer)."""
+    data = {"scene": "drop", "geometry": {"n": 8}, "numerics": {"preset": preset}}
+    with pytest.raises(ConfigError, match=r"numerics\.preset"):
+        validate_config(data)

@@ -13,6 +13,7 @@ import copy
 import io
 import json
 import math
+import os
 import re
 import time
 import typing
@@ -31,7 +32,10 @@ from ehdframe.config.loading import parse_yaml
 from ehdframe.config.schema import RunConfig
 from ehdframe.io.writer import STATUSES
 
-FUZZ = settings(max_examples=200, deadline=None, database=None,
+#: CI runs a fixed, derandomised sample (a fresh machine must not fail at random); bug hunts
+#: run ``EHDFRAME_FUZZ=5000 pytest tests/unit/test_fuzz_config.py`` for that many random examples
+HUNT = int(os.environ.get("EHDFRAME_FUZZ", "0"))
+FUZZ = settings(max_examples=HUNT or 200, deadline=None, database=None, derandomize=not HUNT,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 #: seconds one validate may take (it builds no simulation)
 FAST = 5.0
@@ -280,7 +284,7 @@ def test_malformed_yaml_text(workdir, text, sets):
     check_load_resolve(path, sets)
 
 
-@settings(max_examples=50, deadline=None, database=None)
+@settings(max_examples=HUNT or 50, deadline=None, database=None, derandomize=not HUNT)
 @given(data=st.binary(max_size=40))
 def test_binary_files(workdir, data):
     path = workdir / "binary.yaml"
@@ -306,7 +310,7 @@ def drop_configs(draw):
             "output": {"every": draw(st.floats(0.05, 0.3))}}
 
 
-@settings(max_examples=10, deadline=None, database=None,
+@settings(max_examples=10, deadline=None, database=None, derandomize=not HUNT,
           suppress_health_check=[HealthCheck.too_slow])
 @given(cfg=drop_configs())
 def test_random_valid_drop_runs(workdir, cfg):
