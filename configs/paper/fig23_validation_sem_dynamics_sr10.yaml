@@ -8,5 +8,5 @@ fluid: {viscosity_ratio: 1.0, t_h: 1.0}
 field: {model: sem, ca: 0.05, sigma_r: 10.0, eps_r: 1.0, c_m: 50.0, g_m: 0.0}
 membrane: {law: skalak, params: {C: 1.0}}
 bending: {model: helfrich, kappa_b: 0.001}
-dynamics: {t_end: 1000.0, method: BDF, rtol: 1.0e-6, atol: 1.0e-9}
+dynamics: {t_end: 1000.0, method: BDF, rtol: 1.0e-6, atol: 1.0e-7}
 output: {dir: runs/fig23_validation_sem_dynamics_sr10, every: 10.0}

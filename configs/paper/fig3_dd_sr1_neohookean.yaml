@@ -9,5 +9,5 @@ field: {model: capacitor, ca: 0.25, sigma_r: 1.0, eps_r: 1.0, c_m: 50.0, g_m: 0.
         params: {charge_convection: false}}  # the paper's BEM-CM
 membrane: {law: neo_hookean, params: {}}
 bending: {model: helfrich, kappa_b: 0.001}
-dynamics: {t_end: 2000.0, method: BDF, rtol: 1.0e-6, atol: 1.0e-9}
+dynamics: {t_end: 2000.0, method: BDF, rtol: 1.0e-6, atol: 1.0e-7}
 output: {dir: runs/fig3_dd_sr1_neohookean, every: 5.0}

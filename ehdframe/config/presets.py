@@ -5,8 +5,13 @@ did not set explicitly.  Any key set in the config wins over its preset value.
   Gauss–Legendre per element (``numerics.quadrature: gauss_panels``), explicit Euler with a
   fixed step, no spectral filter.
 - ``default``: fast and accurate — 32 intervals, target-specific tanh-sinh quadrature,
-  implicit BDF with rtol 1e-6.
-- ``reference``: converged, for error measurement — 64 intervals, BDF with rtol 1e-9.
+  implicit BDF with rtol 1e-6, atol 1e-7 (the state is dimensionless and of order 1).
+  Measured: atol 1e-9 made components that cross zero (the membrane potential at the
+  equator) cost 1.3x the steps of the canonical case for an error of 1.6e-6 instead of
+  2.3e-6 against the reference (target 1e-4); atol 1e-6 cut another 17 % but doubled the integrator error
+  of the shipped drop example (6.4e-6 vs 3.4e-6 in DD).
+- ``reference``: converged, for error measurement — 64 intervals, BDF with rtol 1e-9,
+  atol 1e-10.
 """
 
 from __future__ import annotations
@@ -22,12 +27,12 @@ PRESETS: dict[str, dict[str, dict[str, Any]]] = {
     "default": {
         "geometry": {"n": 32},
         "numerics": {"quadrature": "tanh_sinh", "filter": True},
-        "dynamics": {"method": "BDF", "rtol": 1e-6, "atol": 1e-9},
+        "dynamics": {"method": "BDF", "rtol": 1e-6, "atol": 1e-7},
     },
     "reference": {
         "geometry": {"n": 64},
         "numerics": {"quadrature": "tanh_sinh", "filter": True},
-        "dynamics": {"method": "BDF", "rtol": 1e-9, "atol": 1e-12},
+        "dynamics": {"method": "BDF", "rtol": 1e-9, "atol": 1e-10},
     },
 }
 

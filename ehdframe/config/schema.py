@@ -167,8 +167,10 @@ class DynamicsConfig(Section):
                               "true, false")
     rtol: PositiveFloat = spec(1e-6, "Relative local error tolerance of the adaptive "
                                "integrator; dimensionless.", "0 < rtol <= 0.1", le=0.1)
-    atol: PositiveFloat = spec(1e-9, "Absolute local error tolerance of the adaptive "
-                               "integrator.", "atol > 0")
+    atol: PositiveFloat = spec(1e-7, "Absolute local error tolerance of the adaptive "
+                               "integrator, on the dimensionless state (node coordinates in "
+                               "units of the radius, electric unknowns of order 1).",
+                               "atol > 0")
     dt_max: PositiveFloat | None = spec(None, "Largest time step (time units); null: no limit.",
                                         "dt_max > 0 or null")
     dt: PositiveFloat = spec(0.01, "Fixed step of the explicit Euler method (method: Euler); "

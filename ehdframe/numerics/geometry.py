@@ -90,9 +90,8 @@ class Geometry:
 
     @cached_property
     def _fine(self) -> tuple[np.ndarray, np.ndarray]:
-        fine = np.linspace(0.0, np.pi, 8 * self.n + 1)
-        sp = self.spectral
-        return sp.interpolation(fine, "even") @ self.y, sp.interpolation(fine, "odd") @ self.r
+        even, odd = self.spectral.fine_interpolation(8 * self.n + 1)
+        return even @ self.y, odd @ self.r
 
     @cached_property
     def deformation(self) -> float:

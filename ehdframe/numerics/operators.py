@@ -26,8 +26,9 @@ TAYLOR_ORDER = 5
 
 
 def _taylor_difference(geometry: Geometry, field: np.ndarray, parity: str,
-                       offsets: np.ndarray) -> np.ndarray:
-    """f(alpha_i + delta) - f(alpha_i) = sum_k f^(k)(alpha_i) delta^k / k!, k <= TAYLOR_ORDER."""
+                       targets: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    """f(alpha_i + delta) - f(alpha_i) = sum_k f^(k)(alpha_i) delta^k / k!, k <= TAYLOR_ORDER,
+    for the (target index i, offset delta) pairs given."""
     sp = geometry.spectral
     out = np.zeros_like(offsets)
     deriv, term = field, np.ones_like(offsets)
@@ -35,7 +36,7 @@ def _taylor_difference(geometry: Geometry, field: np.ndarray, parity: str,
         deriv = (sp.d_even if parity == "even" else sp.d_odd) @ deriv
         parity = "odd" if parity == "even" else "even"
         term = term * offsets / k
-        out += deriv[:, None] * term
+        out += deriv[targets] * term
     return out
 
 
@@ -49,10 +50,10 @@ class BoundaryOperators:
     @cached_property
     def _quad_geometry(self):
         g, q = self.geometry, self.quadrature
-        y = q.interp_even @ g.y
-        r = q.interp_odd @ g.r
-        y_a = q.interp_odd @ g.y_a
-        r_a = q.interp_even @ g.r_a
+        shape = q.interp_even.shape[:2]
+        y, r_a = (q.interp_even.reshape(-1, g.n + 1) @ np.stack([g.y, g.r_a], 1)).T
+        r, y_a = (q.interp_odd.reshape(-1, g.n + 1) @ np.stack([g.r, g.y_a], 1)).T
+        y, r, y_a, r_a = (a.reshape(shape) for a in (y, r, y_a, r_a))
         metric = np.hypot(y_a, r_a)
         return y, r, r_a / metric, -y_a / metric, q.weights * metric
 
@@ -62,15 +63,19 @@ class BoundaryOperators:
         y, r, *_ = self._quad_geometry
         y0, r0 = np.broadcast_to(g.y[:, None], y.shape), np.broadcast_to(g.r[:, None], y.shape)
         yh, dr = y - y0, r - r0
-        near = np.abs(q.offsets) < TAYLOR_RADIUS
-        yh[near] = _taylor_difference(g, g.y, "even", q.offsets)[near]
-        dr[near] = _taylor_difference(g, g.r, "odd", q.offsets)[near]
+        targets, points = np.nonzero(np.abs(q.offsets) < TAYLOR_RADIUS)
+        offsets = q.offsets[targets, points]
+        yh[targets, points] = _taylor_difference(g, g.y, "even", targets, offsets)
+        dr[targets, points] = _taylor_difference(g, g.r, "odd", targets, offsets)
         return RingPairs(y0, r0, y0 + yh, r0 + dr, yh=yh, dr=dr)
 
-    def _assemble(self, kernel: np.ndarray, parity: str) -> np.ndarray:
+    def _assemble(self, kernels: list[np.ndarray], parity: str) -> list[np.ndarray]:
+        """Matrices A_k[i, j] = sum_q w_iq k(i, q) L_j(alpha_iq) for several kernels k at once
+        (one batched matrix product per target: (kernels x Q) @ (Q x N+1))."""
         weights = self._quad_geometry[4]
         interp = self.quadrature.interp_even if parity == "even" else self.quadrature.interp_odd
-        return np.einsum("iq,iqj->ij", weights * kernel, interp, optimize=True)
+        stacked = np.stack(kernels, axis=1) * weights[:, None, :]
+        return list(np.matmul(stacked, interp).transpose(1, 0, 2))
 
     def transmission(self, a_in: float, a_out: float = 1.0):
         """The electrostatic transmission solver for this shape and flux ratio (cached: its
@@ -84,23 +89,30 @@ class BoundaryOperators:
         return cache[key]
 
     @cached_property
+    def _laplace(self) -> list[np.ndarray]:
+        """Both Laplace layers, assembled together (every field model uses both)."""
+        _, _, n_y, n_r, _ = self._quad_geometry
+        return self._assemble([self.pairs.laplace_single, self.pairs.laplace_double(n_y, n_r)],
+                              "even")
+
+    @property
     def laplace_single(self) -> np.ndarray:
         """S[sigma](x_i) = Int sigma(x) / (4 pi |x - x_i|) dS(x)."""
-        return self._assemble(self.pairs.laplace_single, "even")
+        return self._laplace[0]
 
-    @cached_property
+    @property
     def laplace_double(self) -> np.ndarray:
         """D[mu](x_i) = PV Int mu(x) n(x) . grad_x (1/(4 pi |x - x_i|)) dS(x) (-1/2 for mu = 1)."""
-        _, _, n_y, n_r, _ = self._quad_geometry
-        return self._assemble(self.pairs.laplace_double(n_y, n_r), "even")
+        return self._laplace[1]
 
     @cached_property
     def stokes_single(self) -> np.ndarray:
         """Block matrix [[Syy, Syr], [Sry, Srr]] with u = S @ [f_y, f_r] / (8 pi):
         u(x_i) = (1/(8 pi)) Int G(x_i, x) f(x) dS(x), G = I/|x| + x x/|x|^3."""
         m_yy, m_yr, m_ry, m_rr = self.pairs.stokeslet
-        return np.block([[self._assemble(m_yy, "even"), self._assemble(m_yr, "odd")],
-                         [self._assemble(m_ry, "even"), self._assemble(m_rr, "odd")]])
+        a_yy, a_ry = self._assemble([m_yy, m_ry], "even")
+        a_yr, a_rr = self._assemble([m_yr, m_rr], "odd")
+        return np.block([[a_yy, a_yr], [a_ry, a_rr]])
 
     @cached_property
     def stokes_double(self) -> np.ndarray:
@@ -111,5 +123,6 @@ class BoundaryOperators:
         p = self.pairs
         _, _, n_y, n_r, _ = self._quad_geometry
         q_yy, q_yr, q_ry, q_rr = ring_stresslet(p.yh, p.dr, p.r, p.r0, n_y, n_r)
-        return np.block([[self._assemble(q_yy, "even"), self._assemble(q_yr, "odd")],
-                         [self._assemble(q_ry, "even"), self._assemble(q_rr, "odd")]]) / (4 * np.pi)
+        a_yy, a_ry = self._assemble([q_yy, q_ry], "even")
+        a_yr, a_rr = self._assemble([q_yr, q_rr], "odd")
+        return np.block([[a_yy, a_yr], [a_ry, a_rr]]) / (4 * np.pi)

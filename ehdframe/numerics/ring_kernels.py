@@ -45,18 +45,22 @@ def _series_coefficients(k: int, l: int) -> np.ndarray:
 _COEFFS = {(k, l): _series_coefficients(k, l) for k in (1, 3, 5) for l in range(4)}
 
 
-def _series(k: int, l: int, s: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Binomial series of I_kl for small b (Horner in b^2; only j + l even terms survive)."""
-    coeff = _COEFFS[(k, l)]
-    start = l % 2  # first j with j + l even
-    c = coeff[start::2]
+#: the I_kl used by the Laplace layers and the Stokeslet
+_STACKED = ((1, 0), (1, 1), (3, 0), (3, 1), (3, 2))
+
+
+def _series_stacked(keys, s: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The binomial series of several I_kl at once (rows in the order of ``keys``)."""
+    coeff = np.array([_COEFFS[key][key[1] % 2::2] for key in keys])  # same length per row
     b2 = b * b
-    acc = np.full_like(b, c[-1])
-    for value in c[-2::-1]:
-        acc = acc * b2 + value
-    if start:
-        acc = acc * b
-    return s ** (-0.5 * k) * acc
+    acc = np.repeat(coeff[:, -1:], b.size, axis=1)
+    for m in range(coeff.shape[1] - 2, -1, -1):
+        acc *= b2
+        acc += coeff[:, m:m + 1]
+    inv_sqrt = 1.0 / np.sqrt(s)
+    for row, (k, l) in enumerate(keys):
+        acc[row] *= inv_sqrt ** k * b if l % 2 else inv_sqrt ** k
+    return acc
 
 
 @dataclass
@@ -94,11 +98,14 @@ class RingPairs:
         self.E = ellipe(1.0 - pf)
 
     def series(self, k: int, l: int) -> np.ndarray:
-        """I_kl on the near-axis pairs (binomial series), cached."""
+        """I_kl on the near-axis pairs (binomial series), cached; the first request evaluates
+        every I_kl the Laplace and Stokes kernels use in one stacked Horner recursion."""
         cache = self.__dict__.setdefault("_series", {})
         if (k, l) not in cache:
             na = self.near_axis
-            cache[(k, l)] = _series(k, l, self.s[na], self.b[na])
+            keys = list(_STACKED) if (k, l) in _STACKED and not cache else [(k, l)]
+            values = _series_stacked(keys, self.s[na], self.b[na])
+            cache.update(zip(keys, values))
         return cache[(k, l)]
 
     def _assemble(self, near: np.ndarray, far: np.ndarray) -> np.ndarray:

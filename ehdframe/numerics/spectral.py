@@ -90,6 +90,15 @@ class SpectralMeridian:
         ext = self._extend_even if parity == "even" else self._extend_odd
         return card @ ext
 
+    def fine_interpolation(self, points: int) -> tuple[np.ndarray, np.ndarray]:
+        """(even, odd) interpolation matrices to ``points`` equispaced alpha in [0, pi],
+        pole to pole (cached per size: shape diagnostics use them every step)."""
+        cache = self.__dict__.setdefault("_fine", {})
+        if points not in cache:
+            fine = np.linspace(0.0, np.pi, points)
+            cache[points] = (self.interpolation(fine, "even"), self.interpolation(fine, "odd"))
+        return cache[points]
+
     # -- integration ----------------------------------------------------------------------------
     @cached_property
     def odd_weights(self) -> np.ndarray:

@@ -4,10 +4,11 @@ against its stored DD(t) curve (``data/drop_leaky_dielectric_dd.csv``, written b
 
 Tolerance: 10 x rtol of the shipped config in DD (absolute; 1e-5 for rtol = 1e-6).  When the
 reference was generated, the global integrator error of the shipped settings, measured against
-the same config at rtol 1e-9 (column ``dd_converged``), was 2.9e-6 in DD; a rerun of unchanged
+the same config at rtol 1e-9 (column ``dd_converged``), was 3.4e-6 in DD (atol 1e-7; 2.9e-6 with
+the earlier atol 1e-9); a rerun of unchanged
 code reproduces the stored curve to rounding.  DD rises to 0.0254 by t = 10, so the bound is
 4e-4 relative: a 0.1% change of the physics fails it.  Volume drift of the shipped settings:
-2.6e-7 (bound 1e-6).
+2.7e-7 (bound 1e-6).
 If the example config was changed on purpose, regenerate the reference
 (``python tests/regression/make_reference.py``) and say why in the commit.
 """
