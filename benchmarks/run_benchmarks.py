@@ -27,6 +27,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "results"
 CANON = ROOT / "configs" / "paper" / "canonical_skalak_sr0.1.yaml"
+HAND_WRITTEN = "## Reading these numbers (written by hand; sections (a)-(d) are generated)"
 
 
 def sphere_electrostatics():
@@ -134,13 +135,16 @@ def dd_at_snapshots(run_dir):
 def canonical(quick: bool):
     every = ["output.every=25.0"]
     cases = {
-        # reference: N = 48 and rtol 1e-8 (the `reference` preset's N = 64, rtol 1e-9 needs
-        # ~2e4 BDF steps to t = 3000: more than a benchmark session here allows)
-        "reference": ["numerics.preset=reference", "geometry.n=48", "dynamics.rtol=1e-8",
-                      "dynamics.atol=1e-11"],
+        # the canonical config states n = 32, rtol and atol, so the presets' values are given
+        # explicitly (a key set in the config wins over its preset)
+        "reference": ["numerics.preset=reference", "geometry.n=64", "dynamics.rtol=1e-9",
+                      "dynamics.atol=1e-10"],
+        "reference_n48_rtol1e-8": ["numerics.preset=reference", "geometry.n=48",
+                                   "dynamics.rtol=1e-8", "dynamics.atol=1e-9"],
         "default": [],
+        "default_atol1e-9": ["dynamics.atol=1e-9"],
         "default_n24": ["geometry.n=24"],
-        "default_rtol1e-5": ["dynamics.rtol=1e-5", "dynamics.atol=1e-8"],
+        "default_rtol1e-5": ["dynamics.rtol=1e-5", "dynamics.atol=1e-6"],
     }
     if quick:
         cases = {k: cases[k] for k in ("reference", "default")}
@@ -197,7 +201,11 @@ def write_report(sphere_rows, canon_rows, command, skip_rows=(), profile=""):
     lines += [f"| {label} | {1e3 * t:.2f} |" for label, t in skip_rows]
     lines += ["", "## (d) Where the time of a canonical right-hand side goes", "",
               "```", profile.strip(), "```"]
-    (ROOT / "docs" / "performance.md").write_text("\n".join(lines) + "\n")
+    doc = ROOT / "docs" / "performance.md"
+    previous = doc.read_text() if doc.exists() else ""
+    marker = previous.find(HAND_WRITTEN)  # the hand-written reading is kept, to be revised
+    tail = previous[marker:] if marker >= 0 else HAND_WRITTEN + "\n"
+    doc.write_text("\n".join(lines) + "\n\n" + tail)
 
 
 def main():

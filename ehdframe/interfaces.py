@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict
@@ -129,6 +129,12 @@ class Scene(Plugin):
 
     #: True when nodes are material points (capsules): no tangential redistribution
     material_nodes: ClassVar[bool] = False
+
+    @classmethod
+    def check_config(cls, cfg: Any) -> list[str]:
+        """Constraints the scene puts on the rest of a validated RunConfig, as error lines
+        that name the config path and what is allowed (checked before anything runs)."""
+        return []
 
     def bind(self, membrane: MembraneLaw | None, bending: BendingModel,
              reference: Geometry) -> None:

@@ -116,6 +116,8 @@ def resolve(cfg: RunConfig, registry: plugins.Registry | None = None,
         errors.append(f"membrane.law: {cfg.membrane.law!r} is not a registered membrane law "
                       f"(scene {cfg.scene!r} needs one); registered: "
                       f"{', '.join(table) or '(none)'}")
+    if scene_cls is not None:
+        errors += scene_cls.check_config(cfg)
     instances: dict[str, Plugin | None] = {}
     for slot, klass in classes.items():
         instances[slot] = None

@@ -41,7 +41,7 @@ import pytest
 from numpy.polynomial import legendre
 from scipy.optimize import minimize
 
-from ehdframe.config import ConfigError, validate_config
+from ehdframe.config import ConfigError, resolve, validate_config
 from ehdframe.models.scenes.capsule import elastic_traction
 from ehdframe.models.scenes.vesicle import (bending_energy, surface_divergence_matrix,
                                             tension_traction)
@@ -139,6 +139,13 @@ def test_config_reduced_volume_and_bending_scale():
     # kappa = 1 by the vesicle scales: bending.kappa_b must be 1 (or bending.model none)
     with pytest.raises(ConfigError, match="bending.kappa_b"):
         build_simulation(vesicle_config() | {"bending": {"model": "helfrich", "kappa_b": 0.5}})
+    # ... and both constraints are config errors found by resolve, before any run
+    bad = vesicle_config(reference="sphere") | {"bending": {"model": "helfrich", "kappa_b": 0.5}}
+    with pytest.raises(ConfigError) as info:
+        resolve(validate_config(bad))
+    lines = str(info.value).splitlines()
+    assert any(line.startswith("bending.kappa_b: 0.5") for line in lines), lines
+    assert any(line.startswith("geometry.reference: 'sphere'") for line in lines), lines
     own = build_simulation(vesicle_config())
     given = build_simulation(vesicle_config() | {"bending": {"model": "helfrich", "kappa_b": 1.0}})
     g = own.initial

@@ -127,6 +127,12 @@ def tension_traction(geometry, sigma: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return -2.0 * geometry.mean_curvature * sigma, geometry.d_ds(sigma, "even")
 
 
+def _kappa_error(kappa_b: float) -> str:
+    return (f"bending.kappa_b: {kappa_b!r} — scene 'vesicle' scales stresses by kappa/a^3, so "
+            "its bending modulus is 1; allowed: bending.kappa_b: 1, or bending.model: none "
+            "(the scene adds Helfrich bending with kappa = 1)")
+
+
 class Vesicle(Scene):
     """Inextensible vesicle membrane with Helfrich bending (kappa = 1)."""
 
@@ -134,15 +140,23 @@ class Vesicle(Scene):
     description = ("Vesicle: inextensible membrane (tension solved with the flow), Helfrich "
                    "bending kappa = 1 (Ca = a^3 eps_e eps0 E0^2 / kappa).")
 
+    @classmethod
+    def check_config(cls, cfg) -> list[str]:
+        errors = []
+        if cfg.bending.model == "helfrich" and cfg.bending.kappa_b != 1.0:
+            errors.append(_kappa_error(cfg.bending.kappa_b))
+        if cfg.geometry.reference != "initial":
+            errors.append(f"geometry.reference: {cfg.geometry.reference!r} — a vesicle's "
+                          "area and volume targets are those of its initial shape; allowed: "
+                          "initial")
+        return errors
+
     def bind(self, membrane, bending, reference):
         super().bind(membrane, bending, reference)
         if not bending.active:
             self.bending_force = Helfrich(Helfrich.Params(kappa_b=1.0))
         elif isinstance(bending, Helfrich) and bending.params.kappa_b != 1.0:
-            raise ConfigError(
-                f"bending.kappa_b: {bending.params.kappa_b!r} — scene 'vesicle' scales "
-                "stresses by kappa/a^3, so its bending modulus is 1; allowed: bending.kappa_b: "
-                "1, or bending.model: none (the scene adds Helfrich bending with kappa = 1)")
+            raise ConfigError(_kappa_error(bending.params.kappa_b))
         else:
             self.bending_force = bending
         self.area0, self.volume0 = reference.area, reference.volume
