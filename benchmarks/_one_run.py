@@ -10,9 +10,25 @@ import sys
 from ehdframe.config import load_config, resolve
 from ehdframe.simulation import run_simulation
 
+
+
+def peak_rss_mb() -> float:
+    """Peak resident memory of this process (VmHWM).  Not ru_maxrss: Linux keeps that across
+    exec, so a child of the benchmark driver reported the driver's own peak (395 MB against
+    250 MB measured by /usr/bin/time for the same run)."""
+    try:
+        with open("/proc/self/status") as status:
+            for line in status:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
 config, outdir, *overrides = sys.argv[1:]
 cfg = load_config(config, overrides)
 components, resolved = resolve(cfg)
 summary = run_simulation(cfg, components, resolved, outdir, quiet=True)
-summary["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+summary["peak_rss_mb"] = peak_rss_mb()
 print(json.dumps(summary, default=float))

@@ -1,6 +1,9 @@
 """Run time against error, side by side in one run; writes docs/performance.md.
 
-    python benchmarks/run_benchmarks.py [--quick]
+    python benchmarks/run_benchmarks.py [--quick] [--reuse-reference]
+
+(--reuse-reference reads the reference runs back from benchmarks/results/ when they were made
+with the same settings: the `reference` preset takes ~20 min to t = 3000.)
 
 (a) static-sphere electrostatics: error of the surface field of a dielectric sphere in a
     uniform field (closed form) against N, for the spectral quadrature and the paper's
@@ -110,15 +113,25 @@ def profile_rhs():
     return buf.getvalue()
 
 
-def run_case(name, overrides, t_end=None):
+def run_case(name, overrides, t_end=None, reuse=False):
+    """Run one case in a fresh process; with ``reuse``, a stored result of the same case
+    (same overrides) is read back instead (the report marks it)."""
     out = OUT / name
     args = [sys.executable, str(ROOT / "benchmarks" / "_one_run.py"), str(CANON), str(out),
             *overrides]
     if t_end is not None:
         args.append(f"dynamics.t_end={t_end}")
+    stored = out / "benchmark.json"
+    if reuse and stored.exists():
+        result = json.loads(stored.read_text())
+        if result.get("args") == args[2:]:
+            result["reused"] = True
+            return result
     proc = subprocess.run(args, capture_output=True, text=True, check=True,
                           env={"EHDFRAME_NO_ENTRYPOINTS": "1", "PATH": "/usr/bin:/bin"})
-    return json.loads(proc.stdout.strip().splitlines()[-1])
+    result = json.loads(proc.stdout.strip().splitlines()[-1]) | {"args": args[2:]}
+    stored.write_text(json.dumps(result))
+    return result
 
 
 def dd_at_snapshots(run_dir):
@@ -132,7 +145,7 @@ def dd_at_snapshots(run_dir):
     return snaps["t"], np.array(dd)
 
 
-def canonical(quick: bool):
+def canonical(quick: bool, reuse: bool = False):
     every = ["output.every=25.0"]
     cases = {
         # the canonical config states n = 32, rtol and atol, so the presets' values are given
@@ -150,14 +163,14 @@ def canonical(quick: bool):
         cases = {k: cases[k] for k in ("reference", "default")}
     results = {}
     for name, over in cases.items():
-        results[name] = run_case(name, over + every)
+        results[name] = run_case(name, over + every, reuse=reuse and name == "reference")
         print(name, results[name]["wall_s"], flush=True)
     t_paper = 2.0 if quick else 5.0
     paper_over = ["numerics.preset=paper", "geometry.n=60", "dynamics.method=Euler",
                   "dynamics.dt=0.01", "output.every=1.0"]
     results["paper"] = run_case("paper", paper_over, t_end=t_paper)
     ref_short = run_case("reference_short", cases["reference"] + ["output.every=1.0"],
-                         t_end=t_paper)
+                         t_end=t_paper, reuse=reuse)
     t_ref, dd_ref = dd_at_snapshots(OUT / "reference")
     rows = []
     for name, summary in results.items():
@@ -171,7 +184,8 @@ def canonical(quick: bool):
             continue
         t_s, dd_s = dd_at_snapshots(OUT / name)
         err = float(np.abs(dd_s - np.interp(t_s, t_ref, dd_ref)).max())
-        rows.append((name, err, summary["wall_s"], summary, ""))
+        rows.append((name, err, summary["wall_s"], summary,
+                     "reused from an earlier run" if summary.get("reused") else ""))
     return rows, ref_short
 
 
@@ -218,7 +232,8 @@ def main():
     for row in skip_rows:
         print(row, flush=True)
     profile = profile_rhs()
-    canon_rows, _ = canonical(quick)
+    reuse = "--reuse-reference" in sys.argv
+    canon_rows, _ = canonical(quick, reuse)
     write_report(sphere_rows, canon_rows, "python benchmarks/run_benchmarks.py" +
                  (" --quick" if quick else ""), skip_rows, profile)
     print((ROOT / "docs" / "performance.md").read_text())

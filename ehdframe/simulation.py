@@ -74,8 +74,10 @@ class Simulation:
         return Geometry(self.spectral, state[:n1], r), electric
 
     # -- right-hand side ------------------------------------------------------------------------
-    def evaluate(self, state: np.ndarray, need_velocity: bool | None = None) -> Evaluation:
-        """Rate of change of the state and the surface fields (snapshot contents)."""
+    def evaluate(self, state: np.ndarray, need_velocity: bool | None = None,
+                 filtered: bool | None = None) -> Evaluation:
+        """Rate of change of the state and the surface fields (snapshot contents);
+        ``filtered=False`` leaves out the spectral filter of the node velocity."""
         c = self.components
         geometry, electric = self.unpack(state)
         operators = self._operators(geometry)
@@ -98,7 +100,7 @@ class Simulation:
             u_t = u_y * geometry.t_y + u_r * geometry.t_r
             if not self.frozen:
                 v_y, v_r = c.scene.node_velocity(geometry, u_y, u_r)
-                if self.filtered:
+                if self.filtered if filtered is None else filtered:
                     v_y, v_r = self.filter_even @ v_y, self.filter_odd @ v_r
                 shape_rate = np.concatenate([v_y, v_r[1:-1]]) / self.t_h
                 v_t = (v_y * geometry.t_y + v_r * geometry.t_r) / self.t_h

@@ -5,9 +5,13 @@ by a trust-region Gauss–Newton method (scipy.optimize.least_squares, finite-di
 Jacobian) with two constraints for the two null directions of F: the volume (the integral of
 u . n vanishes identically, so any uniformly dilated stationary shape is stationary too) is
 held at the initial volume, and the centroid is pinned (translations along the axis).  The
-spectral filter of the node velocity freezes the highest shape modes (sigma_k ~ 0): the time
-integration keeps them at their initial values, and so does the residual term
-(1 - sigma)(x - x_0), without which those modes would be a null space of F.
+spectral filter of the node velocity freezes the highest shape modes (sigma_k < FROZEN): the
+time integration keeps them at their initial values, and so does the residual term
+P_frozen (x - x_0), without which they would be a null space of F; every other mode must
+have zero *unfiltered* node velocity.  (Two earlier forms failed: the filtered rate
+sigma_k v_k leaves the modes with small sigma_k almost undetermined, DD off by 3e-5 at
+N = 16; a pull (1 - sigma)(x - x_0) on every mode conflicts with the rate on the partly
+damped ones, a least-squares residual of 1e-5 near a fold.)
 ``continuation`` walks the electric capillary number up in steps, each solve starting from
 the previous shape (natural-parameter continuation; a fold, where no nearby root exists, stops
 it and is reported).
@@ -32,37 +36,59 @@ class SteadyResult:
     deformation: float
 
 
+#: filter factor below which a shape mode counts as frozen (no longer seen by the rate)
+FROZEN = 1e-6
+#: largest max |d state/dt| accepted as a steady state.  Measured: the oblate drop of
+#: tests/validation/test_steady.py has 1e-14 (Ca = 0.2) to 1.9e-8 (0.725, next to its fold);
+#: past the fold (0.8) least_squares stops on a small step at 2.6e-3, which the earlier
+#: bound 1e3 sqrt(tol) ~ 3e-3 called a success
+RESIDUAL_TOL = 1e-6
+
+
 def solve_steady(sim: Simulation, state0: np.ndarray | None = None,
-                 tol: float = 1e-11, max_evaluations: int = 5000) -> SteadyResult:
-    """Root of sim.rhs from ``state0`` (default: the initial state); at most
-    ``max_evaluations`` residual evaluations (Jacobian columns excluded), so a fold cannot
-    make it run for hundreds of seconds."""
+                 tol: float = 1e-11, max_evaluations: int = 5000,
+                 residual_tol: float = RESIDUAL_TOL) -> SteadyResult:
+    """Root of sim.rhs from ``state0`` (default: the initial state); about
+    ``max_evaluations`` right-hand sides at most (Jacobian columns included), so a fold
+    cannot make it run for minutes.  ``success`` means least_squares converged *and*
+    max |rate| <= ``residual_tol`` at the solution."""
     state0 = sim.initial_state() if state0 is None else state0
     count = [0]
     volume0 = sim.initial.volume
     n1 = sim.spectral.n + 1
     if sim.filtered:
-        frozen_even = np.eye(n1) - sim.filter_even
-        frozen_odd = (np.eye(n1) - sim.filter_odd)[1:-1, 1:-1]
+        # the filter freezes the top modes (sigma_k < FROZEN): they keep their start values;
+        # every other mode must have zero *unfiltered* velocity (the filtered rate sigma_k v_k
+        # would leave the modes with small sigma_k almost undetermined)
+        sp = sim.spectral
+        parts = {}
+        for parity in ("even", "odd"):
+            frozen = 1.0 * (sp.filter_factors(parity) < FROZEN)
+            parts[parity] = (sp.modal_matrix(parity, frozen), sp.modal_matrix(parity, 1 - frozen))
+        frozen_even, free_even = parts["even"]
+        frozen_odd, free_odd = (m[1:-1, 1:-1] for m in parts["odd"])
     start = state0.copy()
 
     def residual(state):
         count[0] += 1
-        rate = sim.rhs(0.0, state)
+        rate = sim.evaluate(state, filtered=False).rate
         geometry, _ = sim.unpack(state)
         extra = [geometry.centroid_y, geometry.volume / volume0 - 1.0]
         if sim.filtered:
             dy, dr = state[:n1] - start[:n1], state[n1:2 * n1 - 2] - start[n1:2 * n1 - 2]
+            rate = np.concatenate([free_even @ rate[:n1], free_odd @ rate[n1:2 * n1 - 2],
+                                   rate[2 * n1 - 2:]])
             extra = np.concatenate([extra, frozen_even @ dy, frozen_odd @ dr])
         return np.append(rate, extra)
 
+    # an iteration costs one evaluation plus one per unknown (the finite-difference Jacobian)
+    iterations = max(1, max_evaluations // (state0.size + 1))
     sol = least_squares(residual, state0, xtol=tol, ftol=tol, gtol=tol, method="trf",
-                        x_scale="jac",
-                        max_nfev=max_evaluations)
+                        x_scale="jac", max_nfev=iterations)
     rate = sim.rhs(0.0, sol.x)
     geometry, _ = sim.unpack(sol.x)
     res = float(np.abs(rate).max())
-    return SteadyResult(sol.x, res, bool(sol.success and res < 1e3 * np.sqrt(tol)),
+    return SteadyResult(sol.x, res, bool(sol.success and res <= residual_tol),
                         count[0], geometry.deformation)
 
 

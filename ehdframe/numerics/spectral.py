@@ -142,19 +142,29 @@ class SpectralMeridian:
         key = (parity, order, strength)
         cache = self.__dict__.setdefault("_filters", {})
         if key not in cache:
-            n = self.n
-            j = np.arange(n + 1)
-            if parity == "even":
-                k = np.arange(n + 1)
-                basis = np.cos(np.outer(j, k) * np.pi / n)
-            else:
-                k = np.arange(1, n)
-                basis = np.sin(np.outer(j[1:-1], k) * np.pi / n)
-            sigma = np.exp(-strength * (k / n) ** order)
-            mat = basis @ np.diag(sigma) @ np.linalg.inv(basis)
-            if parity == "odd":
-                full = np.zeros((n + 1, n + 1))
-                full[1:-1, 1:-1] = mat
-                mat = full
-            cache[key] = mat
+            cache[key] = self.modal_matrix(parity, self.filter_factors(parity, order, strength))
         return cache[key]
+
+    def mode_numbers(self, parity: str) -> np.ndarray:
+        """k of the cosine (even: 0..N) or sine (odd: 1..N-1) modes of a nodal field."""
+        return np.arange(self.n + 1) if parity == "even" else np.arange(1, self.n)
+
+    def filter_factors(self, parity: str, order: int = 16, strength: float = 36.0) -> np.ndarray:
+        """sigma_k of :meth:`filter_matrix` per mode (see mode_numbers)."""
+        return np.exp(-strength * (self.mode_numbers(parity) / self.n) ** order)
+
+    def modal_matrix(self, parity: str, factors: np.ndarray) -> np.ndarray:
+        """Nodal matrix multiplying the k-th cosine (even) / sine (odd) coefficient by
+        factors[k]; for odd fields it acts on the interior nodes (r = 0 at the poles)."""
+        n = self.n
+        j, k = np.arange(n + 1), self.mode_numbers(parity)
+        if parity == "even":
+            basis = np.cos(np.outer(j, k) * np.pi / n)
+        else:
+            basis = np.sin(np.outer(j[1:-1], k) * np.pi / n)
+        mat = basis @ np.diag(factors) @ np.linalg.inv(basis)
+        if parity == "odd":
+            full = np.zeros((n + 1, n + 1))
+            full[1:-1, 1:-1] = mat
+            mat = full
+        return mat

@@ -17,8 +17,8 @@ Cases (drop scene, lambda = 1, quasi-static fields, default BDF):
 * oblate: leaky dielectric sigma_r = 0.1 < eps_r = 1 at Ca = 10, N = 24: flattens to a disk
   and ends ``breakup``: "nodes collapsed" at t = 0.390 (N = 32: 0.384), DD = -0.82.  Onset
   (N = 24): steady at Ca = 0.7 (DD = -0.326) and 0.725 (-0.390), none at 0.75 and 0.8: Ca_c in
-  (0.725, 0.75) (``continuation`` in Ca 'succeeds' at 0.8 with residual 1.9e-3, DD = -0.566:
-  not a steady state, the success bound 1e3 sqrt(tol) is loose).  At Ca = 0.75 - 5, and at
+  (0.725, 0.75) (``continuation`` in Ca stops at 0.8 with residual 2.6e-3: no steady state;
+  tests/validation/test_steady.py).  At Ca = 0.75 - 5, and at
   N = 16 for Ca = 10, 20, the same flattening ends ``failed`` ("volume drifted by 1 %: the
   shape is no longer resolved (raise geometry.n)"), whichever check fires first; raising N
   does not help (Ca = 2: N = 16, 24, 32, 64 fail at t = 2.90, 3.00, 3.11, 3.23) -- the strict
