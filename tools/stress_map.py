@@ -64,14 +64,16 @@ def main(out, quick=False):
         r = results[name]
         print(f"{name}: {r['status']} {r.get('message', '')} wall={r['wall_s']:.0f}s", flush=True)
         (out / "stress.json").write_text(json.dumps(results, indent=1, default=float))
-    print("\n| case | status | t_final | DD final | DD min | volume drift | wall (s) | message |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("\n| case | status | t_final | DD final | DD min | volume drift | wall (s) | "
+          "peak RSS (MB) | message |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for name, r in results.items():
         def f(k, fmt="{:.3g}"):
             v = r.get(k)
             return fmt.format(v) if isinstance(v, (int, float)) and math.isfinite(v) else "-"
         print(f"| {name} | {r['status']} | {f('t_final')} | {f('dd_final')} | {f('dd_min')} | "
-              f"{f('volume_drift', '{:.1e}')} | {f('wall_s', '{:.0f}')} | {r.get('message', '')} |")
+              f"{f('volume_drift', '{:.1e}')} | {f('wall_s', '{:.0f}')} | "
+              f"{f('peak_rss_mb', '{:.0f}')} | {r.get('message', '')} |")
 
 
 if __name__ == "__main__":

@@ -101,20 +101,28 @@ def parse_override(text: str) -> tuple[list[str], Any]:
     return parts, value
 
 
+def set_nested(data: dict, parts: Sequence[str], value: Any, label: str,
+               context: str = "") -> None:
+    """data[p0][p1]...[pn] = value, creating mappings (a null intermediate becomes one); an
+    intermediate that is not a mapping is a ConfigError '<label><prefix> is <value><context>,
+    not a mapping'."""
+    node = data
+    for i, part in enumerate(parts[:-1]):
+        child = node.setdefault(part, {})
+        if child is None:
+            child = node[part] = {}
+        if not isinstance(child, dict):
+            raise ConfigError(f"{label}{'.'.join(parts[:i + 1])} is {child!r}{context}, "
+                              "not a mapping")
+        node = child
+    node[parts[-1]] = value
+
+
 def apply_overrides(data: dict, overrides: Iterable[str]) -> dict:
     """Apply ``key.path=value`` overrides in place (creating nested mappings) and return data."""
     for text in overrides:
         parts, value = parse_override(text)
-        node = data
-        for i, part in enumerate(parts[:-1]):
-            child = node.setdefault(part, {})
-            if child is None:
-                child = node[part] = {}
-            if not isinstance(child, dict):
-                raise ConfigError(f"--set {text!r}: {'.'.join(parts[:i + 1])} is "
-                                  f"{child!r}, not a mapping")
-            node = child
-        node[parts[-1]] = value
+        set_nested(data, parts, value, f"--set {text!r}: ")
     return data
 
 

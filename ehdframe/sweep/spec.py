@@ -33,7 +33,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from ehdframe.config.assemble import resolve
 from ehdframe.config.loading import (apply_overrides, format_validation_error, read_config_file,
-                                     validate_config)
+                                     set_nested, validate_config)
 from ehdframe.errors import ConfigError
 from ehdframe.io.writer import plain
 
@@ -218,17 +218,8 @@ def run_name(index: int, params: dict[str, Any], keys: dict[str, str], n_points:
 # -- building a sweep ------------------------------------------------------------------------------
 def set_path(data: dict, path: str, value: Any) -> None:
     """Set ``a.b.c`` in data (creating mappings; a null intermediate becomes a mapping)."""
-    parts = path.split(".")
-    node = data
-    for i, part in enumerate(parts[:-1]):
-        child = node.setdefault(part, {})
-        if child is None:
-            child = node[part] = {}
-        if not isinstance(child, dict):
-            raise ConfigError(f"{path}: cannot set it, {'.'.join(parts[:i + 1])} is "
-                              f"{child!r} in the base config, not a mapping")
-        node = child
-    node[parts[-1]] = copy.deepcopy(value)
+    set_nested(data, path.split("."), copy.deepcopy(value), f"{path}: cannot set it, ",
+               " in the base config")
 
 
 def load_base(base: str | dict, base_dir: Path) -> dict:
