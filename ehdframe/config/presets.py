@@ -6,10 +6,10 @@ did not set explicitly.  Any key set in the config wins over its preset value.
   fixed step, no spectral filter.
 - ``default``: fast and accurate — 32 intervals, target-specific tanh-sinh quadrature,
   implicit BDF with rtol 1e-6, atol 1e-7 (the state is dimensionless and of order 1).
-  Measured: atol 1e-9 made components that cross zero (the membrane potential at the
-  equator) cost 1.3x the steps of the canonical case for an error of 1.6e-6 instead of
-  2.3e-6 against the reference (target 1e-4); atol 1e-6 cut another 17 % but doubled the integrator error
-  of the shipped drop example (6.4e-6 vs 3.4e-6 in DD).
+  Measured on the canonical case against the ``reference`` preset: atol 1e-9 took 1.3x the
+  steps (608 vs 477) for no gain in DD (error 9.5e-7 vs 4.1e-7: the spatial error of N = 32
+  dominates); atol 1e-6 cut the steps by another 17 % but doubled the integrator error of
+  the shipped drop example (6.4e-6 vs 3.4e-6 in DD).
 - ``reference``: converged, for error measurement — 64 intervals, BDF with rtol 1e-9,
   atol 1e-10.
 """
