@@ -104,8 +104,13 @@ class Simulation:
                     v_y, v_r = self.filter_even @ v_y, self.filter_odd @ v_r
                 shape_rate = np.concatenate([v_y, v_r[1:-1]]) / self.t_h
                 v_t = (v_y * geometry.t_y + v_r * geometry.t_r) / self.t_h
-                extra_rate = c.electrostatics.transport(geometry, electric, u_n / self.t_h,
-                                                        u_t / self.t_h, v_t)
+                if c.scene.material_nodes:
+                    # the nodes *are* the membrane's material points (capsules): the membrane
+                    # moves with the node velocity, filter included, so nothing is relabelled
+                    m_n, m_t = (v_y * geometry.n_y + v_r * geometry.n_r) / self.t_h, v_t
+                else:
+                    m_n, m_t = u_n / self.t_h, u_t / self.t_h
+                extra_rate = c.electrostatics.transport(geometry, electric, m_n, m_t, v_t)
                 if extra_rate is not None:
                     electric_rate = electric_rate + extra_rate
         fields.update(u_n=u_n / self.t_h, u_t=u_t / self.t_h, r=geometry.r, y=geometry.y)

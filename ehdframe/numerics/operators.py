@@ -18,11 +18,15 @@ from ehdframe.numerics.ring_kernels import RingPairs
 from ehdframe.numerics.stresslet import ring_stresslet
 
 
-#: quadrature points closer than this (in alpha) to their target get y - y0, r - r0 from a
-#: Taylor expansion at the target: plain differences of interpolated values carry an absolute
-#: rounding error ~1e-16 that the double layer at a pole target amplifies like 1/d^2
-TAYLOR_RADIUS = 1e-3
-TAYLOR_ORDER = 5
+#: quadrature points closer than TAYLOR_RADIUS / N (in alpha) to their target get y - y0,
+#: r - r0 from a Taylor expansion at the target: plain differences of interpolated values
+#: carry an absolute rounding error ~1e-16 that the double layer's n . (x - x0) / d^2
+#: amplifies like 1/d.  With |delta| <= 1/N every resolved mode has k |delta| <= 1, so order 10
+#: truncates at ~1/11! of its amplitude.  Measured, D[1] = -1/2 on a sphere, spheroids and a
+#: bumpy shape at N = 64: max error 3e-14 - 3e-13 (was 3e-12 - 9e-12 with a fixed radius 1e-3
+#: and order 5)
+TAYLOR_RADIUS = 1.0
+TAYLOR_ORDER = 10
 
 
 def _taylor_difference(geometry: Geometry, field: np.ndarray, parity: str,
@@ -63,7 +67,7 @@ class BoundaryOperators:
         y, r, *_ = self._quad_geometry
         y0, r0 = np.broadcast_to(g.y[:, None], y.shape), np.broadcast_to(g.r[:, None], y.shape)
         yh, dr = y - y0, r - r0
-        targets, points = np.nonzero(np.abs(q.offsets) < TAYLOR_RADIUS)
+        targets, points = np.nonzero(np.abs(q.offsets) < TAYLOR_RADIUS / g.n)
         offsets = q.offsets[targets, points]
         yh[targets, points] = _taylor_difference(g, g.y, "even", targets, offsets)
         dr[targets, points] = _taylor_difference(g, g.r, "odd", targets, offsets)
