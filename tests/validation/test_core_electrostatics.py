@@ -71,7 +71,9 @@ def sphere32():
     return _operators(32)
 
 
-def _check_sphere(result, alpha, flux_ratio, eps_r, charge=None, tol=1e-9):
+def _check_sphere(result, alpha, flux_ratio, eps_r, charge=None, tol=1e-11):
+    # measured at N = 32: fields <= 8.9e-13, tractions <= 5.9e-13 (7.7e-10 before the Taylor
+    # differences reached 1/N)
     ref = sphere_closed_form(alpha, flux_ratio, eps_r, CA)
     field_scale = 3.0 * max(1.0, flux_ratio) / (2.0 + flux_ratio)
     stress_scale = CA * (1.0 + eps_r) * field_scale**2
@@ -232,7 +234,7 @@ def test_charge_relaxation_on_frozen_sphere(tmp_path, sigma_r, eps_r, method, rt
 
 def test_spheroid_aspect2_at_n32():
     """Aspect-2 spheroid, sigma_r = 0.1, N = 32: E_n,in against the depolarisation solution to
-    1e-8 (achieved with TargetQuadrature(levels=2N): 1.5e-9)."""
+    1e-8 (achieved with TargetQuadrature(levels=2N): 9.2e-10)."""
     sp, g, op = _operators(32, "spheroid", 2.0)
     model = LeakyDielectric(LeakyDielectric.Params(ca=1.0, sigma_r=0.1, eps_r=1.0))
     res = model.evaluate(g, op, model.initial_state(g))

@@ -61,7 +61,7 @@ def test_single_layer_legendre_eigenvalues(sphere):
     for l in range(sp.n // 4 + 1):
         p = eval_legendre(l, c)
         err = np.abs(op.laplace_single @ p - p / (2 * l + 1)).max()
-        assert err < 1e-11, (sp.n, l, err)
+        assert err < 3e-12, (sp.n, l, err)  # measured <= 5.7e-13 (N = 16, 32, 64)
 
 
 def test_double_layer_legendre_eigenvalues(sphere):
@@ -69,12 +69,12 @@ def test_double_layer_legendre_eigenvalues(sphere):
     sp, g, op = sphere
     c = np.cos(sp.alpha)
     d1 = op.laplace_double @ np.ones(sp.n + 1)
-    assert np.abs(d1 + 0.5).max() < 1e-11
-    assert abs(d1[0] + 0.5) < 1e-11 and abs(d1[-1] + 0.5) < 1e-11
+    assert np.abs(d1 + 0.5).max() < 3e-13  # measured <= 4e-14
+    assert abs(d1[0] + 0.5) < 3e-13 and abs(d1[-1] + 0.5) < 3e-13
     for l in range(sp.n // 4 + 1):
         p = eval_legendre(l, c)
         err = np.abs(op.laplace_double @ p + p / (2 * (2 * l + 1))).max()
-        assert err < 1e-11, (sp.n, l, err)
+        assert err < 3e-12, (sp.n, l, err)  # measured <= 5.7e-13 (N = 16, 32, 64)
 
 
 def test_interior_exterior_identities_on_sphere(sphere):
