@@ -36,6 +36,8 @@ class SteadyResult:
     deformation: float
 
 
+#: least_squares runs after the first one, while the residual is above tolerance and falls
+RESTARTS = 3
 #: filter factor below which a shape mode counts as frozen (no longer seen by the rate)
 FROZEN = 1e-6
 #: largest max |d state/dt| accepted as a steady state.  Measured: the oblate drop of
@@ -82,14 +84,25 @@ def solve_steady(sim: Simulation, state0: np.ndarray | None = None,
         return np.append(rate, extra)
 
     # an iteration costs one evaluation plus one per unknown (the finite-difference Jacobian)
-    iterations = max(1, max_evaluations // (state0.size + 1))
-    sol = least_squares(residual, state0, xtol=tol, ftol=tol, gtol=tol, method="trf",
-                        x_scale="jac", max_nfev=iterations)
-    rate = sim.rhs(0.0, sol.x)
-    geometry, _ = sim.unpack(sol.x)
-    res = float(np.abs(rate).max())
-    return SteadyResult(sol.x, res, bool(sol.success and res <= residual_tol),
-                        count[0], geometry.deformation)
+    per_iteration = state0.size + 1
+    state, res, converged = state0, np.inf, False
+    for _ in range(RESTARTS + 1):
+        left = (max_evaluations - count[0]) // per_iteration
+        if left < 1:
+            break
+        # a restart resets the trust region and the Jacobian scaling: on ill-conditioned
+        # branches (pointed tips) the first run can stop on a small step short of the root
+        sol = least_squares(residual, state, xtol=tol, ftol=tol, gtol=tol, method="trf",
+                            x_scale="jac", max_nfev=left)
+        new_res = float(np.abs(sim.rhs(0.0, sol.x)).max())
+        if new_res >= res:
+            break
+        state, res, converged = sol.x, new_res, sol.success
+        if res <= residual_tol or not sol.success:
+            break
+    geometry, _ = sim.unpack(state)
+    return SteadyResult(state, res, bool(converged and res <= residual_tol), count[0],
+                        geometry.deformation)
 
 
 def set_capillary_number(sim: Simulation, ca: float, component: str = "electrostatics") -> None:
