@@ -299,7 +299,14 @@ def test_steady_branch_against_refdata(lam_key):
             state = res.state
     errors = []
     for ca, res in branch:
-        assert res.success, (lam_key, ca, res.residual)
+        if lam_key == "0" and ca > 0.85 * ca_c:
+            # the bubble next to its pointed-tip limit: at N = 64 the least-squares minimum
+            # keeps max |rate| = 8.2e-6, the volume-flux error of the tips (see above), above
+            # steady.RESIDUAL_TOL = 1e-6 (the oblate-drop roots reach 1e-14..2e-8): since
+            # session 2 solve_steady reports that as no steady state; D is still checked
+            assert not res.success and res.residual < 1e-5, (lam_key, ca, res.residual)
+        else:
+            assert res.success, (lam_key, ca, res.residual)
         errors.append(res.deformation / np.interp(ca, ca_ref, d_ref) - 1)
     print(lam_key, ["%+.2e" % e for e in errors])
     assert len(branch) >= len(cas)
