@@ -79,8 +79,10 @@ class ElectrostaticsModel(Plugin):
     def transport(self, geometry: Geometry, state: np.ndarray, u_n: np.ndarray,
                   u_t: np.ndarray, v_t: np.ndarray) -> np.ndarray | None:
         """Extra d(state)/dt from the motion of the interface (e.g. convection of surface
-        charge), given the fluid velocity (u_n, u_t) and the nodes' tangential velocity v_t,
-        all in time units; None (the default) when the state does not move with the fluid."""
+        charge), given the velocity (u_n, u_t) of the interface's material and the nodes'
+        tangential velocity v_t, all in time units; None (the default) when the state does not
+        move with the interface.  For scenes whose nodes are material points (capsules) the
+        material velocity is the node velocity, so u_t = v_t there."""
         return None
 
 

@@ -87,6 +87,7 @@ class Simulation:
                   "e_t_in": es.e_t_in, "e_t_out": es.e_t_out, "tau_n": es.tau_n,
                   "tau_t": es.tau_t, **es.extra}
         move = not self.frozen if need_velocity is None else need_velocity
+        apply_filter = self.filtered if filtered is None else filtered
         shape_rate = np.zeros(2 * geometry.n)
         u_n = u_t = zero
         electric_rate = es.dstate_dt
@@ -100,7 +101,7 @@ class Simulation:
             u_t = u_y * geometry.t_y + u_r * geometry.t_r
             if not self.frozen:
                 v_y, v_r = c.scene.node_velocity(geometry, u_y, u_r)
-                if self.filtered if filtered is None else filtered:
+                if apply_filter:
                     v_y, v_r = self.filter_even @ v_y, self.filter_odd @ v_r
                 shape_rate = np.concatenate([v_y, v_r[1:-1]]) / self.t_h
                 v_t = (v_y * geometry.t_y + v_r * geometry.t_r) / self.t_h
