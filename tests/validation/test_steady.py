@@ -52,3 +52,14 @@ def test_no_false_success_past_the_fold():
     assert all(r.residual < 1e-7 for _, r in branch[:5])
     assert branch[-1][1].residual > 1e-5
     assert branch[3][1].deformation == pytest.approx(-0.3256, abs=1e-4)
+
+
+def test_success_requires_the_residual_bound():
+    """success = least_squares converged AND max |rate| <= residual_tol: the same converged
+    solve is rejected when the bound is below its residual (measured ~1e-12 here)."""
+    cfg = validate_config(DROP)
+    sim = Simulation(cfg, resolve(cfg)[0])
+    ok = solve_steady(sim)
+    assert ok.success and ok.residual < 1e-9
+    strict = solve_steady(sim, residual_tol=0.1 * ok.residual)
+    assert not strict.success and strict.residual == pytest.approx(ok.residual, rel=1e-3)
