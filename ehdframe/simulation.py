@@ -129,19 +129,8 @@ class Simulation:
             u_n = u_y * geometry.n_y + u_r * geometry.n_r
             u_t = u_y * geometry.t_y + u_r * geometry.t_r
             if not self.frozen:
-                v_y, v_r = self.discretisation.node_velocity(c.scene, geometry, u_y, u_r,
-                                                             apply_filter)
-                shape_rate = self.discretisation.shape_rate(v_y, v_r) / self.t_h
-                v_t = (v_y * geometry.t_y + v_r * geometry.t_r) / self.t_h
-                if c.scene.material_nodes:
-                    # the nodes *are* the membrane's material points (capsules): the membrane
-                    # moves with the node velocity, filter included, so nothing is relabelled
-                    m_n, m_t = (v_y * geometry.n_y + v_r * geometry.n_r) / self.t_h, v_t
-                else:
-                    m_n, m_t = u_n / self.t_h, u_t / self.t_h
-                extra_rate = c.electrostatics.transport(geometry, electric, m_n, m_t, v_t)
-                if extra_rate is not None:
-                    electric_rate = electric_rate + extra_rate
+                shape_rate, electric_rate = self._moving_rate(geometry, electric, es, u_y, u_r,
+                                                              apply_filter)
         fields.update(u_n=u_n / self.t_h, u_t=u_t / self.t_h, r=geometry.r, y=geometry.y)
         rate = np.concatenate([shape_rate, electric_rate.ravel()])
         return Evaluation(geometry, rate, fields)
@@ -188,15 +177,38 @@ class Simulation:
         return self._frozen_operators
 
     # -- approximate Jacobian for implicit integrators -----------------------------------------
-    def _shape_rate(self, geometry, operators, tau_n, tau_t, traction=None) -> np.ndarray:
-        """Shape rate under the Maxwell traction (tau_n, tau_t); ``traction``: the scene's
-        (f_n, f_t) of ``geometry`` when already known."""
+    def _moving_rate(self, geometry, electric, es, u_y, u_r, apply_filter: bool):
+        """(shape rate, electric rate) of a moving shape whose interface velocity is (u_y, u_r):
+        the node velocity (volume correction, filter) and the electric state's transport by the
+        membrane's motion relative to the nodes (the electrostatics model's ``transport``)."""
+        c = self.components
+        v_y, v_r = self.discretisation.node_velocity(c.scene, geometry, u_y, u_r, apply_filter)
+        shape_rate = self.discretisation.shape_rate(v_y, v_r) / self.t_h
+        v_t = (v_y * geometry.t_y + v_r * geometry.t_r) / self.t_h
+        if c.scene.material_nodes:
+            # the nodes *are* the membrane's material points (capsules): the membrane moves
+            # with the node velocity, filter included, so nothing is relabelled
+            m_n, m_t = (v_y * geometry.n_y + v_r * geometry.n_r) / self.t_h, v_t
+        else:
+            m_n = (u_y * geometry.n_y + u_r * geometry.n_r) / self.t_h
+            m_t = (u_y * geometry.t_y + u_r * geometry.t_r) / self.t_h
+        electric_rate = es.dstate_dt
+        extra_rate = c.electrostatics.transport(geometry, electric, m_n, m_t, v_t)
+        if extra_rate is not None:
+            electric_rate = electric_rate + extra_rate
+        return shape_rate, electric_rate
+
+    def _frozen_flow_rate(self, geometry, operators, electric, es, traction=None) -> np.ndarray:
+        """The right-hand side with the Stokes operators ``operators`` (of another shape) and the
+        electric solution ``es``; ``traction``: the scene's (f_n, f_t) of ``geometry`` when
+        already known."""
         c = self.components
         f_n, f_t = traction if traction is not None else c.scene.interface_traction(geometry)[:2]
-        u_y, u_r, _ = c.scene.interface_velocity(geometry, operators, c.flow, f_n + tau_n,
-                                                 f_t + tau_t)
-        v_y, v_r = self.discretisation.node_velocity(c.scene, geometry, u_y, u_r, True)
-        return self.discretisation.shape_rate(v_y, v_r) / self.t_h
+        u_y, u_r, _ = c.scene.interface_velocity(geometry, operators, c.flow, f_n + es.tau_n,
+                                                 f_t + es.tau_t)
+        shape_rate, electric_rate = self._moving_rate(geometry, electric, es, u_y, u_r,
+                                                      self.filtered)
+        return np.concatenate([shape_rate, electric_rate.ravel()])
 
     def jacobian(self, t: float, state: np.ndarray) -> np.ndarray:
         """Frozen-flow-operator Jacobian of the right-hand side.
@@ -220,32 +232,33 @@ class Simulation:
         es = c.electrostatics.evaluate(geometry, operators, electric)
         n_shape = self.discretisation.shape_size
         jac = np.zeros((state.size, state.size))
-        base_electric = es.dstate_dt.ravel()
-        if self.frozen:
-            base_shape = np.zeros(n_shape)
-        else:
-            # the electric columns keep the shape: its traction is computed once
-            traction = c.scene.interface_traction(geometry)[:2]
-            base_shape = self._shape_rate(geometry, operators, es.tau_n, es.tau_t, traction)
-            for j in range(n_shape):
+        if self.frozen:  # only the electric relaxation moves
+            base = es.dstate_dt.ravel()
+            for j in range(n_shape, state.size):
                 step = 1e-7 * max(1.0, abs(state[j]))
-                trial = state.copy()
-                trial[j] += step
+                trial = electric.ravel().copy()
+                trial[j - n_shape] += step
+                es_j = c.electrostatics.evaluate(geometry, operators,
+                                                 trial.reshape(electric.shape))
+                jac[n_shape:, j] = (es_j.dstate_dt.ravel() - base) / step
+            return jac
+        # the electric columns keep the shape: its traction is computed once
+        traction = c.scene.interface_traction(geometry)[:2]
+        base = self._frozen_flow_rate(geometry, operators, electric, es, traction)
+        for j in range(state.size):
+            step = 1e-7 * max(1.0, abs(state[j]))
+            trial = state.copy()
+            trial[j] += step
+            if j < n_shape:
                 g_j, _ = self.unpack(trial)
                 es_j = c.electrostatics.evaluate(g_j, self.discretisation.operators(g_j),
                                                  electric)
-                jac[:n_shape, j] = (self._shape_rate(g_j, operators, es_j.tau_n, es_j.tau_t)
-                                    - base_shape) / step
-                jac[n_shape:, j] = (es_j.dstate_dt.ravel() - base_electric) / step
-        for j in range(n_shape, state.size):
-            step = 1e-7 * max(1.0, abs(state[j]))
-            trial = electric.ravel().copy()
-            trial[j - n_shape] += step
-            es_j = c.electrostatics.evaluate(geometry, operators, trial.reshape(electric.shape))
-            jac[n_shape:, j] = (es_j.dstate_dt.ravel() - base_electric) / step
-            if not self.frozen:
-                jac[:n_shape, j] = (self._shape_rate(geometry, operators, es_j.tau_n,
-                                                     es_j.tau_t, traction) - base_shape) / step
+                rate = self._frozen_flow_rate(g_j, operators, electric, es_j)
+            else:
+                e_j = trial[n_shape:].reshape(electric.shape)
+                es_j = c.electrostatics.evaluate(geometry, operators, e_j)
+                rate = self._frozen_flow_rate(geometry, operators, e_j, es_j, traction)
+            jac[:, j] = (rate - base) / step
         return jac
 
 

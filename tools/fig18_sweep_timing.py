@@ -81,7 +81,7 @@ PROFILE_ROWS = (("whole run", "runner.py", "_loop"), ("right-hand sides", "simul
                 ("integrator linear algebra (BDF Newton)", "bdf.py", "solve_bdf_system"),
                 ("electrostatics (capacitor model evaluations)", "capacitor.py", "evaluate"),
                 ("Laplace operator assembly (once per shape)", "laplace.py", "__init__"),
-                ("shape rate (tractions and Stokes velocity)", "simulation.py", "_shape_rate"),
+                ("frozen-flow rate (tractions, Stokes velocity, transport)", "simulation.py", "_frozen_flow_rate"),
                 ("Stokes operator preparation", "stokes.py", "__init__"))
 
 

@@ -21,6 +21,11 @@ from scipy.special import ellipe, ellipkm1
 #: lose ~eps / b^2 relative there)
 SERIES_SWITCH = 0.1
 SERIES_TERMS = 26
+#: most near-axis pairs (targets at the poles, tanh-sinh points clustered there) have b far
+#: below the switch: for b < 0.01 the terms in b^2 up to b^8 leave a remainder below ~1e-18
+#: relative (coefficients grow at most like j^(3/2) for k = 5), so five suffice there
+SERIES_SHORT_BELOW = 0.01
+SERIES_SHORT_TERMS = 5
 
 
 def _cos_power_integrals(pmax: int) -> np.ndarray:
@@ -50,14 +55,24 @@ _STACKED = ((1, 0), (1, 1), (3, 0), (3, 1), (3, 2))
 _STACKED_STRESSLET = ((5, 0), (5, 1), (5, 2), (5, 3))
 
 
-def _series_stacked(keys, s: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """The binomial series of several I_kl at once (rows in the order of ``keys``)."""
-    coeff = np.array([_COEFFS[key][key[1] % 2::2] for key in keys])  # same length per row
-    b2 = b * b
-    acc = np.repeat(coeff[:, -1:], b.size, axis=1)
+def _horner(coeff: np.ndarray, b2: np.ndarray) -> np.ndarray:
+    """sum_m coeff[:, m] b2^m for every row of ``coeff`` (Horner's rule)."""
+    acc = np.repeat(coeff[:, -1:], b2.size, axis=1)
     for m in range(coeff.shape[1] - 2, -1, -1):
         acc *= b2
         acc += coeff[:, m:m + 1]
+    return acc
+
+
+def _series_stacked(keys, s: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The binomial series of several I_kl at once (rows in the order of ``keys``); pairs with
+    b < SERIES_SHORT_BELOW sum only the first SERIES_SHORT_TERMS terms in b^2."""
+    coeff = np.array([_COEFFS[key][key[1] % 2::2] for key in keys])  # same length per row
+    b2 = b * b
+    short = b < SERIES_SHORT_BELOW
+    acc = np.empty((len(keys), b.size))
+    acc[:, short] = _horner(coeff[:, :SERIES_SHORT_TERMS], b2[short])
+    acc[:, ~short] = _horner(coeff, b2[~short])
     inv_sqrt = 1.0 / np.sqrt(s)
     for row, (k, l) in enumerate(keys):
         acc[row] *= inv_sqrt ** k * b if l % 2 else inv_sqrt ** k

@@ -4,8 +4,9 @@ frozen-operator Jacobian reuse the shape's elastic traction, and the capacitor m
 LU factorisation of C_m I + A per shape."""
 
 import numpy as np
+from scipy.integrate import solve_ivp
 
-from ehdframe.config import load_config, resolve
+from ehdframe.config import load_config, resolve, validate_config
 from ehdframe.simulation import Simulation
 
 CANONICAL = "configs/paper/canonical_skalak_sr0.1.yaml"
@@ -33,24 +34,16 @@ def _plain_jacobian(sim, state):
     es = c.electrostatics.evaluate(geometry, operators, electric)
     n_shape = sim.discretisation.shape_size
     jac = np.zeros((state.size, state.size))
-    base_shape = sim._shape_rate(geometry, operators, es.tau_n, es.tau_t)
-    for j in range(n_shape):
+    base = sim._frozen_flow_rate(geometry, operators, electric, es)
+    for j in range(state.size):
         step = 1e-7 * max(1.0, abs(state[j]))
         trial = state.copy()
         trial[j] += step
-        g_j, _ = sim.unpack(trial)
-        es_j = c.electrostatics.evaluate(g_j, sim.discretisation.build_operators(g_j), electric)
-        jac[:n_shape, j] = (sim._shape_rate(g_j, operators, es_j.tau_n, es_j.tau_t)
-                            - base_shape) / step
-        jac[n_shape:, j] = (es_j.dstate_dt.ravel() - es.dstate_dt.ravel()) / step
-    for j in range(n_shape, state.size):
-        step = 1e-7 * max(1.0, abs(state[j]))
-        trial = electric.ravel().copy()
-        trial[j - n_shape] += step
-        es_j = c.electrostatics.evaluate(geometry, operators, trial.reshape(electric.shape))
-        jac[n_shape:, j] = (es_j.dstate_dt.ravel() - es.dstate_dt.ravel()) / step
-        jac[:n_shape, j] = (sim._shape_rate(geometry, operators, es_j.tau_n, es_j.tau_t)
-                            - base_shape) / step
+        g_j, e_j = sim.unpack(trial)
+        if j >= n_shape:
+            g_j = geometry
+        es_j = c.electrostatics.evaluate(g_j, sim.discretisation.build_operators(g_j), e_j)
+        jac[:, j] = (sim._frozen_flow_rate(g_j, operators, e_j, es_j) - base) / step
     return jac
 
 
@@ -80,3 +73,39 @@ def test_capacitor_rate_equals_a_dense_solve():
     assert np.abs(dphi).max() > 1e-4
     assert np.abs(es.dstate_dt[0] - dphi).max() <= 1e-13 * np.abs(dphi).max()
     assert np.array_equal(es.dstate_dt[1], dq)
+
+
+def _rhs_jacobian(sim, state):
+    """The plain forward-difference Jacobian of the whole right-hand side."""
+    base = sim.rhs(0.0, state)
+    jac = np.zeros((state.size, state.size))
+    for j in range(state.size):
+        step = 1e-7 * max(1.0, abs(state[j]))
+        trial = state.copy()
+        trial[j] += step
+        jac[:, j] = (sim.rhs(0.0, trial) - base) / step
+    return jac
+
+
+def test_jacobian_carries_the_transport_of_the_electric_state():
+    """Sliding nodes (a vesicle) relabel the electric state as the membrane moves past them (the
+    model's ``transport`` term of the right-hand side).  The Jacobian's rows of the electric
+    unknowns must carry it: against the plain difference Jacobian of the whole right-hand side
+    the rows agree to 2e-2 of their largest entry (measured 6e-3: the frozen Stokes operators'
+    share).  Without the term they are off by 0.99 of it, and an integration at rtol 1e-9 (the
+    SEM vesicle at sigma_r = 0.1, N = 16) took 2854 Jacobians and 6393 steps instead of 44 and
+    361."""
+    data = {"scene": "vesicle", "geometry": {"n": 12, "initial": "spheroid",
+                                             "reduced_volume": 0.99},
+            "field": {"model": "sem", "ca": 1.0, "sigma_r": 0.1, "c_m": 1.0},
+            "output": {"every": 1.0}}
+    cfg = validate_config(data)
+    sim = Simulation(cfg, resolve(cfg)[0])
+    # charge the membrane, move it along the nodes
+    state = solve_ivp(sim.rhs, (0.0, 10.0), sim.initial_state(), method="BDF",
+                      jac=sim.jacobian, rtol=1e-6, atol=1e-9).y[:, -1]
+    n_shape = sim.discretisation.shape_size
+    jac, plain = sim.jacobian(0.0, state), _rhs_jacobian(sim, state)
+    rows = slice(n_shape, None)
+    assert np.abs(plain[rows, :n_shape]).max() > 1.0  # the transport's shape dependence
+    assert np.abs(jac[rows] - plain[rows]).max() < 2e-2 * np.abs(plain[rows]).max()

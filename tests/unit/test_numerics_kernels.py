@@ -28,7 +28,9 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from ehdframe.numerics.ring_kernels import SERIES_SWITCH, RingPairs
+from ehdframe.numerics import ring_kernels
+from ehdframe.numerics.ring_kernels import (SERIES_SHORT_BELOW, SERIES_SWITCH, RingPairs,
+                                            _COEFFS, _series_stacked)
 
 RTOL = 1e-12
 KERNELS = ("ls", "ld", "yy", "yr", "ry", "rr")
@@ -182,6 +184,19 @@ def test_branch_switch_is_continuous():
               *pairs.stokeslet]
     for v in values:
         assert abs(v[1] - v[0]) / abs(v[1]) < 1e-8 + 1e-13  # the points differ by 2e-9 relative
+
+
+def test_short_series_matches_the_full_series(monkeypatch):
+    """Below b = SERIES_SHORT_BELOW the series keeps its first terms only: against the full
+    series every I_kl agrees to 1e-16 relative, from b = 1e-6 up to just below the threshold
+    (catches a truncation too short for the threshold)."""
+    keys = list(_COEFFS)
+    b = np.geomspace(1e-6, SERIES_SHORT_BELOW * (1 - 1e-12), 40)
+    s = np.full_like(b, 1.7)
+    short = _series_stacked(keys, s, b)
+    monkeypatch.setattr(ring_kernels, "SERIES_SHORT_BELOW", 0.0)  # every pair: all the terms
+    full = _series_stacked(keys, s, b)
+    assert np.all(np.abs(short - full) <= 1e-16 * np.abs(full))
 
 
 def test_near_singular_logarithmic_behaviour():
