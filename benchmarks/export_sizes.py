@@ -48,7 +48,8 @@ def make_run(run: Path) -> float:
     start = time.perf_counter()
     subprocess.run([sys.executable, "-c", "import sys; from ehdframe.cli import main; "
                     "sys.exit(main(sys.argv[1:]))", "run", str(CONFIG), "-o", str(run),
-                    "--set", "dynamics.t_end=300", "--set", "output.every=2.5", "--quiet"],
+                    "--set", "geometry.n=32", "--set", "dynamics.t_end=300", "--set", "output.every=2.5",
+                    "--quiet"],
                    check=True, cwd=ROOT)
     return time.perf_counter() - start
 

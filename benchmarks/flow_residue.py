@@ -34,7 +34,7 @@ def main() -> None:
         if not args.run:
             subprocess.run([sys.executable, "-c", "import sys; from ehdframe.cli import main; "
                             "sys.exit(main(sys.argv[1:]))", "run", str(CONFIG), "-o", str(run),
-                            "--quiet"], check=True, cwd=ROOT)
+                            "--set", "geometry.n=32", "--quiet"], check=True, cwd=ROOT)
         snaps = read_snapshots(run)
     rows = []
     for k in range(len(snaps["t"])):

@@ -43,8 +43,8 @@ CANONICAL = "configs/paper/canonical_skalak_sr0.1.yaml"
 REFERENCE = ["geometry.n=48", "dynamics.rtol=1e-9", "dynamics.atol=1e-10"]
 CASES = {
     "default": [],
-    "n24": ["geometry.n=24"],
-    "rtol1e-5": ["dynamics.rtol=1e-5"],
+    "n32": ["geometry.n=32"],
+    "n32_rtol1e-5": ["geometry.n=32", "dynamics.rtol=1e-5"],
     "n24_rtol1e-5": ["geometry.n=24", "dynamics.rtol=1e-5"],
     "n24_rtol1e-5_atol1e-6": ["geometry.n=24", "dynamics.rtol=1e-5", "dynamics.atol=1e-6"],
 }
@@ -56,7 +56,7 @@ WINDOW = {
     "paper_n60_dt0.08": _PAPER + ["geometry.n=60", "dynamics.dt=0.08"],
     "paper_n40_dt0.16": _PAPER + ["geometry.n=40", "dynamics.dt=0.16"],
     "default_n24_rtol1e-5": ["geometry.n=24", "dynamics.rtol=1e-5"],
-    "default_n32_rtol1e-6": [],
+    "default_n32_rtol1e-6": ["geometry.n=32"],
 }
 WINDOW_SETTINGS = [f"dynamics.t_end={WINDOW_END}", "output.every=5"]
 #: the table's reference run (time_vs_error.py's ``reference`` case), run with this checkout

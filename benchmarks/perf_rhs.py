@@ -48,6 +48,7 @@ def load_config(root: Path, source, extra: dict):
 
     data = (yaml.safe_load((root / source).read_text()) if isinstance(source, str)
             else json.loads(json.dumps(source)))
+    data["geometry"] = {**data.get("geometry", {}), "n": 32}  # every case at N = 32
     for key, block in extra.items():  # "replace": the block replaces the file's
         block = dict(block)
         data[key] = block if block.pop("replace", False) else {**data.get(key, {}), **block}

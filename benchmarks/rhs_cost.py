@@ -46,6 +46,7 @@ def _config(source, extra):
 
     data = (yaml.safe_load((ROOT / source).read_text()) if isinstance(source, str)
             else dict(source))
+    data["geometry"] = {**data.get("geometry", {}), "n": 32}  # every case at N = 32
     for key, block in extra.items():
         data[key] = {**data.get(key, {}), **block}
     return validate_config(data)

@@ -114,7 +114,7 @@ def run_case(name, overrides, t_end=None, reuse=False):
     (same overrides) is read back instead (the report marks it)."""
     out = OUT / name
     args = [sys.executable, str(ROOT / "benchmarks" / "_one_run.py"), str(CANON), str(out),
-            *overrides]
+            "geometry.n=32", *overrides]
     if t_end is not None:
         args.append(f"dynamics.t_end={t_end}")
     stored = out / "benchmark.json"

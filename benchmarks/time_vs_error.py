@@ -63,7 +63,9 @@ CASES = {
     "default_n16_rtol1e-4": ("default", ["geometry.n=16", "dynamics.rtol=1e-4",
                                          "dynamics.atol=1e-5"]),
     "default_n24_rtol1e-5": ("default", ["geometry.n=24", "dynamics.rtol=1e-5"]),
-    "default_n32_rtol1e-6": ("default", []),
+    "default_n24_rtol1e-6": ("default", ["geometry.n=24"]),  # the shipped canonical config
+    "default_n32_rtol1e-5": ("default", ["geometry.n=32", "dynamics.rtol=1e-5"]),  # Fig. 18's
+    "default_n32_rtol1e-6": ("default", ["geometry.n=32"]),
     "default_n48_rtol1e-8": ("default", ["geometry.n=48", "dynamics.rtol=1e-8",
                                          "dynamics.atol=1e-9"]),
 }

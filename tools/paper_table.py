@@ -247,11 +247,13 @@ def render_fig18(data: dict) -> str:
                                                                   "breakup", "failed")
                    and "worker died" not in (r.get("message") or ""))
 
+    # the sweep's exit code: 0 every run completed or steady, 1 some ended in breakup or failed
+    # (expected here), anything else: the sweep itself stopped
     per = "; ".join(f"{law}: {finished(s)} of {s['runs']} runs finished"
-                    + ("" if s["exit_code"] == 0 else f" (sweep stopped, exit code "
+                    + ("" if s["exit_code"] in (0, 1) else f" (sweep stopped, exit code "
                        f"{s['exit_code']})") + f", wall {s['wall_s']:g} s, CPU {s['cpu_s']:g} s"
                     for law, s in data["sweeps"].items())
-    complete = all(s["exit_code"] == 0 and finished(s) == s["runs"]
+    complete = all(s["exit_code"] in (0, 1) and finished(s) == s["runs"]
                    for s in data["sweeps"].values())
     what = "Whole Fig. 18" if complete else "Fig. 18, NOT complete"
     lines += ["", f"{what} (`ehdframe sweep FILE --workers {data['workers']}`, "

@@ -42,7 +42,7 @@ def cases(quick: bool):
 def run(name, overrides, out: Path, budget: float):
     t0 = time.perf_counter()
     cmd = [sys.executable, str(ROOT / "benchmarks" / "_one_run.py"), str(CANON),
-           str(out / name), "output.every=50.0", *overrides]
+           str(out / name), "output.every=50.0", "geometry.n=32", *overrides]
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=budget,
                               env={"EHDFRAME_NO_ENTRYPOINTS": "1", "PATH": "/usr/bin:/bin"})

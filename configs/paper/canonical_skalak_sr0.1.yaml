@@ -2,7 +2,10 @@
 # Ca = 0.25, sigma_r = 0.1, eps_r = 1, C_m = 50, G_m = 0, kappa_b = 0.001, t_H = 1, to t = 3000. Paper: oblate,
 # then oblate-prolate transition near t = 243 and a prolate steady state.
 scene: capsule
-geometry: {n: 32}
+# N = 24: the smallest N within 1e-5 of the reference preset in DD over t = 0..3000 (sampled every
+# 5); at N = 24 and 32 alike the error is the integrator's, 4.5e-6, at N = 20 it is 1.3e-5
+# (benchmarks/time_vs_error.py, docs/performance.md).  The other configs of configs/paper/ use 32.
+geometry: {n: 24}
 fluid: {viscosity_ratio: 1.0, t_h: 1.0}
 field: {model: capacitor, ca: 0.25, sigma_r: 0.1, eps_r: 1.0, c_m: 50.0, g_m: 0.0,
         params: {charge_convection: false}}  # the paper's BEM-CM

@@ -11,7 +11,9 @@ The x axis is logarithmic for a key named ``...frequency`` (or as ``xscale`` say
 ended ``breakup`` are marked with a cross, runs that ended ``failed`` (a guard such as the
 volume guard: the shape was no longer resolved, which is not a breakup) with an open square, at
 their largest |DD| (the oblate extremum DD_min when it is the larger; kind times: at the time of
-it).  Kind dd draws the final DD of ``steady`` and ``completed`` runs only (Fig. 18's steady DD).
+it).  Kind dd draws the final DD of ``steady`` and ``completed`` runs only (Fig. 18's steady DD);
+an extremum reached at t = 0 is the initial shape, not one of the dynamics, and is not drawn
+(the DD_min of a capsule that only stretches, the DD_max of one that broke up while oblate).
 """
 
 from __future__ import annotations
@@ -46,6 +48,23 @@ def end_marks(results, rows, kind: str, key: str) -> list[tuple[str, float, floa
         y = (t_lo[i] if use_lo else t_hi[i]) if kind == "times" else (lo[i] if use_lo else hi[i])
         marks.append((str(status[i]), float(x[i]), float(y)))
     return marks
+
+
+#: the time column of each extremum column
+EXTREMUM_TIME = {"dd_max": "t_dd_max", "dd_min": "t_dd_min", "t_dd_max": "t_dd_max",
+                 "t_dd_min": "t_dd_min"}
+
+
+def curve_values(results, rows, column: str) -> np.ndarray:
+    """The values of ``column`` drawn for ``rows``: NaN (not drawn) for an extremum reached at
+    t = 0 and for the final DD of a run that ended (breakup, failed)."""
+    y = np.asarray(results[column], dtype=float)[rows]
+    if column == "dd_final":
+        y = np.where(np.isin(np.asarray(results["status"]).astype(str)[rows], ENDED), np.nan, y)
+    time = EXTREMUM_TIME.get(column)
+    if time in results:
+        y = np.where(np.asarray(results[time], dtype=float)[rows] > 0.0, y, np.nan)
+    return y
 
 
 def varied_keys(results) -> list[str]:
@@ -106,9 +125,9 @@ def write_sweep_plot(sweep_dir: str | Path, kind: str, output: str | Path | None
         order = np.argsort(x)
         tag = ", ".join(f"{k} = {v}" for k, v in zip(others, group))
         for column, label in CURVES[kind]:
-            y = np.asarray(results[column], dtype=float)[rows]
-            if column == "dd_final":  # the steady DD: runs that settled or completed
-                y = np.where(np.isin(status[rows], ENDED), np.nan, y)
+            y = curve_values(results, rows, column)
+            if np.all(np.isnan(y)):
+                continue
             ax.plot(x[order], y[order], "o-", ms=3, label=f"{label}{' (' + tag + ')' if tag else ''}")
         for state, xm, ym in end_marks(results, rows, kind, key):
             ax.plot([xm], [ym], END_MARKERS[state][0], ms=8, mfc="none")

@@ -22,7 +22,7 @@ CANON = Path(__file__).resolve().parents[2] / "configs" / "paper" / "canonical_s
 
 
 def test_no_relabelling_of_membrane_fields_on_capsules():
-    cfg = load_config(CANON, ["field.sigma_r=10", "field.ca=2"])
+    cfg = load_config(CANON, ["geometry.n=32", "field.sigma_r=10", "field.ca=2"])
     sim = Simulation(cfg, resolve(cfg)[0])
     state = sim.initial_state()
     n1 = sim.spectral.n + 1
@@ -37,7 +37,7 @@ def test_no_relabelling_of_membrane_fields_on_capsules():
 
 
 def test_prolate_overshoot_relaxes(tmp_path):
-    cfg = load_config(CANON, ["field.sigma_r=10", "field.ca=2", "dynamics.t_end=40",
+    cfg = load_config(CANON, ["geometry.n=32", "field.sigma_r=10", "field.ca=2", "dynamics.t_end=40",
                               "output.every=10"])
     summary = run_simulation(cfg, *resolve(cfg), tmp_path / "run", quiet=True)
     assert summary["status"] == "completed", summary["message"]

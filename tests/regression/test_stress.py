@@ -16,7 +16,7 @@ CLEAN = {"completed", "steady", "breakup", "failed"}
 
 
 def run(tmp_path, *overrides):
-    cfg = load_config(CANON, ["output.every=25.0", *overrides])
+    cfg = load_config(CANON, ["output.every=25.0", "geometry.n=32", *overrides])
     components, resolved = resolve(cfg)
     summary = run_simulation(cfg, components, resolved, tmp_path / "run", quiet=True)
     assert summary["status"] in CLEAN, summary

@@ -97,3 +97,28 @@ def test_ended_runs_are_marked_at_their_larger_extremum_by_status(tmp_path):
     assert end_marks(results, rows, "times", "field.ca") == [
         ("breakup", 0.5, 66.0), ("failed", 0.6, 63.0), ("breakup", 0.6, 19.0)]
     assert main(["plot", str(tmp_path), "--kind", "dd"]) == 0
+
+
+def test_extrema_at_t0_and_final_dd_of_ended_runs_are_not_drawn(tmp_path):
+    """Fig. 18's curves: a stretching capsule's DD_min is its initial DD (t_dd_min = 0), a run
+    that broke up while oblate has its DD_max at t = 0, and an ended run has no steady DD: none
+    of these is drawn."""
+    import numpy as np
+
+    from ehdframe.visuals.sweep_figures import curve_values
+
+    lines = [HEADER,
+             "0,runs/0,0.1,0.4,steady,,0.14,-0.38,0.14,300,27\n",
+             "1,runs/1,0.1,0.5,breakup,,0.0,-0.46,-0.46,0,66\n",
+             "2,runs/2,10.0,0.4,steady,,0.3,0.0,0.15,19,0\n"]
+    (tmp_path / "results.csv").write_text("".join(lines))
+    results = load_results(tmp_path)
+    rows = np.ones(results.n_points, dtype=bool)
+    assert np.array_equal(curve_values(results, rows, "dd_max"), [0.14, np.nan, 0.3],
+                          equal_nan=True)
+    assert np.array_equal(curve_values(results, rows, "dd_min"), [-0.38, -0.46, np.nan],
+                          equal_nan=True)
+    assert np.array_equal(curve_values(results, rows, "dd_final"), [0.14, np.nan, 0.15],
+                          equal_nan=True)
+    assert np.array_equal(curve_values(results, rows, "t_dd_min"), [27.0, 66.0, np.nan],
+                          equal_nan=True)
