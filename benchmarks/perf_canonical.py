@@ -85,7 +85,7 @@ def table_error(run: dict, reference: dict) -> float:
 
 
 NEO_HOOKEAN = {
-    "neo_hookean_sr10_ca1": ["membrane.law=neo_hookean", "membrane.params={}",
+    "neo_hookean_sr10_ca1": ["geometry.n=32", "membrane.law=neo_hookean", "membrane.params={}",
                              "field.sigma_r=10.0", "field.ca=1.0", "dynamics.t_end=600.0",
                              "output.every=50.0"],
 }

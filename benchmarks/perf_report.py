@@ -133,21 +133,23 @@ def canonical_section(data: dict) -> list[str]:
     return lines[:-1]
 
 
-def equal_error_speedups(data: dict) -> dict[str, float | None]:
-    """Per point of this code in group ``table``: the baseline's CPU time at this point's error (log-log
-    interpolation between the baseline's points, None outside their range) over this code's."""
-    import numpy as np
+#: errors that agree to 1 % are equal (the floor that N = 48 runs of both codes share)
+MATCH = 1.01
 
+
+def equal_error_speedups(data: dict) -> dict[str, float | None]:
+    """Per point of the baseline in group ``table``: its CPU time over that of the cheapest run of
+    this code whose error is at most the point's, to MATCH (None when no run of this code is
+    that accurate).  No interpolation: both are measured runs."""
     names = _runs(data, "table")
-    base = sorted((data["baseline"][n]["error"], data["baseline"][n]["cpu_s"])
-                  for n in names if n in data.get("baseline", {}))
+    ours = [data["this"][n] for n in names if n in data.get("this", {})]
     out = {}
     for name in names:
-        run = data["this"][name]
-        err, cpu = zip(*base) if base else ((), ())
-        inside = bool(base) and err[0] <= run["error"] <= err[-1]
-        out[name] = (float(np.exp(np.interp(np.log(run["error"]), np.log(err), np.log(cpu))))
-                     / run["cpu_s"] if inside else None)
+        base = data.get("baseline", {}).get(name)
+        if base is None:
+            continue
+        good = [r["cpu_s"] for r in ours if r["error"] <= MATCH * base["error"]]
+        out[name] = base["cpu_s"] / min(good) if good else None
     return out
 
 
@@ -159,8 +161,9 @@ def table_section(data: dict) -> list[str]:
              "The `default_*` cases of `benchmarks/time_vs_error.py` (canonical case, t = 0..3000), "
              "each code in its own process, the cases interleaved; error as that table measures "
              f"it ({data['table']['error']}, reference `{data['table']['reference']}`).  "
-             "Speed-up at equal error: the baseline's CPU time interpolated (log-log) at this code's "
-             "error, over this code's CPU time; n/a where the error lies outside the baseline's points.",
+             "Speed-up at equal error, per point of the baseline: its CPU time over that of the "
+             "cheapest run of this code whose error is at most the point's (within 1 %; n/a: no "
+             "run of this code is that accurate).",
              "", *HEADER]
     for name in names:
         for key, label in (("this", "this code"), ("baseline", "before")):
@@ -193,7 +196,7 @@ def targets_section(rhs, vesicle, memory, canonical, table=None) -> list[str]:
                      + both(memory, lambda d: d["canonical_run"]["peak_mb"], "{:.0f}"))
     if canonical and "default" in canonical["this"]:
         lines.append("- canonical default run, wall / CPU / error, target <= 3 s wall at <= 1e-5 "
-                     "(wall times here are those of a machine shared by other jobs): "
+                     "(one run of each, interleaved; the machine's speed drifts): "
                      + both(canonical, lambda d: (d["default"]["wall_s"], d["default"]["cpu_s"],
                                                   d["default"]["error"]),
                             "{0[0]:.1f} s / {0[1]:.1f} s / {0[2]:.1e}"))
@@ -212,13 +215,13 @@ def targets_section(rhs, vesicle, memory, canonical, table=None) -> list[str]:
                      f"before / this code at their error, target >= 2 at every point: {min(ratios):.2f} to "
                      f"{max(ratios):.2f}")
     if table and "baseline" in table and _runs(table, "table"):
-        values = [v for v in equal_error_speedups(table).values() if v is not None]
+        speedups = equal_error_speedups(table)
+        values = [v for v in speedups.values() if v is not None]
         if values:
-            lines.append("- the default-method points of the t = 0..3000 run-time-against-error "
-                         "table, CPU speed-up over the baseline at equal error, target >= 2 at every "
-                         f"point: {min(values):.2f} to {max(values):.2f} "
-                         f"({len(values)} of {len(_runs(table, 'table'))} points inside the baseline's "
-                         "error range)")
+            lines.append("- the points of the baseline's t = 0..3000 run-time-against-error table "
+                         "(default method), CPU speed-up of the cheapest run of this code at least "
+                         f"as accurate, target >= 2 at every point: {min(values):.2f} to "
+                         f"{max(values):.2f} ({len(values)} of {len(speedups)} points matched)")
     return lines
 
 
