@@ -140,7 +140,7 @@ class BoundaryOperators(SingleAndDoubleLayers):
         y, r_a = (q.interp_even.reshape(-1, g.n + 1) @ np.stack([g.y, g.r_a], 1)).T
         r, y_a = (q.interp_odd.reshape(-1, g.n + 1) @ np.stack([g.r, g.y_a], 1)).T
         y, r, y_a, r_a = (a.reshape(shape) for a in (y, r, y_a, r_a))
-        metric = np.sqrt(y_a * y_a + r_a * r_a)  # O(1) values: no need for hypot's scaling
+        metric = np.hypot(y_a, r_a)
         return y, r, r_a / metric, -y_a / metric, q.weights * metric
 
     @cached_property

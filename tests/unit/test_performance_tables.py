@@ -67,3 +67,15 @@ def test_benchmark_scripts_run_single_threaded_blas():
         out = subprocess.run([sys.executable, "-c", code, str(ROOT / script)], env=env,
                              capture_output=True, text=True, check=True).stdout.split()
         assert out[0] == "1", (script, out)
+
+
+def test_run_times_table_is_current():
+    spec = importlib.util.spec_from_file_location("run_times",
+                                                  ROOT / "docs" / "examples" / "run_times.py")
+    run_times = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(run_times)
+    result = json.loads(run_times.RESULT.read_text())
+    text = run_times.DOC.read_text(encoding="utf-8")
+    assert run_times.BEGIN in text
+    assert run_times.rendered_doc(text, result) == text, (
+        "docs/performance.md is stale: run python docs/examples/run_times.py --render-only")
