@@ -211,55 +211,11 @@ class Simulation:
         return np.concatenate([shape_rate, electric_rate.ravel()])
 
     def jacobian(self, t: float, state: np.ndarray) -> np.ndarray:
-        """Frozen-flow-operator Jacobian of the right-hand side.
+        """The frozen-flow-operator Jacobian of the right-hand side
+        (:func:`ehdframe.jacobian.frozen_flow_jacobian`)."""
+        from ehdframe.jacobian import frozen_flow_jacobian
 
-        Columns by finite differences, with the Stokes operators of the current shape held
-        fixed: the stiff parts — elasticity, bending, surface tension acting through the
-        Stokes operator, and the linear electric relaxation — are captured at the cost of
-        traction evaluations instead of 4N Stokes re-assemblies.  A shape column re-solves the
-        electric problem on its perturbed shape (its own Laplace operators): the Maxwell
-        traction and the charging rate depend on the shape as strongly as the elastic traction
-        does at Ca ~ 1, and without them Newton stalls at the large steps of the nearly steady
-        phase (measured, benchmarks/perf_canonical.py: neo-Hookean sigma_r = 10, Ca = 1 took
-        ~5x the steps and ~40x the Jacobians with the Maxwell traction held fixed).  Implicit
-        integrators use it only to converge their Newton iterations; the accuracy of the
-        solution does not depend on it.
-        """
-        c = self.components
-        self._set_field(t)
-        geometry, electric = self.unpack(state)
-        operators = self._operators(geometry)
-        es = c.electrostatics.evaluate(geometry, operators, electric)
-        n_shape = self.discretisation.shape_size
-        jac = np.zeros((state.size, state.size))
-        if self.frozen:  # only the electric relaxation moves
-            base = es.dstate_dt.ravel()
-            for j in range(n_shape, state.size):
-                step = 1e-7 * max(1.0, abs(state[j]))
-                trial = electric.ravel().copy()
-                trial[j - n_shape] += step
-                es_j = c.electrostatics.evaluate(geometry, operators,
-                                                 trial.reshape(electric.shape))
-                jac[n_shape:, j] = (es_j.dstate_dt.ravel() - base) / step
-            return jac
-        # the electric columns keep the shape: its traction is computed once
-        traction = c.scene.interface_traction(geometry)[:2]
-        base = self._frozen_flow_rate(geometry, operators, electric, es, traction)
-        for j in range(state.size):
-            step = 1e-7 * max(1.0, abs(state[j]))
-            trial = state.copy()
-            trial[j] += step
-            if j < n_shape:
-                g_j, _ = self.unpack(trial)
-                es_j = c.electrostatics.evaluate(g_j, self.discretisation.operators(g_j),
-                                                 electric)
-                rate = self._frozen_flow_rate(g_j, operators, electric, es_j)
-            else:
-                e_j = trial[n_shape:].reshape(electric.shape)
-                es_j = c.electrostatics.evaluate(geometry, operators, e_j)
-                rate = self._frozen_flow_rate(geometry, operators, e_j, es_j, traction)
-            jac[:, j] = (rate - base) / step
-        return jac
+        return frozen_flow_jacobian(self, t, state)
 
 
 def run_simulation(cfg, components, resolved: dict, outdir, quiet: bool = False,
