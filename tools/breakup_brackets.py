@@ -24,9 +24,15 @@ A run *survives* when
   run is stopped there; the later prolate approach is the sigma_r = 10 steady state, below its
   own limit at these Ca) -- or it ends steady;
 * sigma_r = 10: it ends steady (dynamics.steady_criterion remaining, Fig. 18 tolerances) or
-  reaches t_max without a guard.
-A run *ends* with status breakup or failed (a run that needs more than MAX_STEPS steps is
-crawling towards a singularity with a collapsing step and counts as ended); its end state is named from the guard that fired
+  reaches t_max without a guard and without a steady state: that outcome is named UNSETTLED
+  (no breakup within the window, but no steady state either) and is stored, tabulated and
+  written into the headers as such, with the DD history and the steady criterion's last
+  estimates of the run (``settling`` in its record).
+Every stored run is classified again from its status, message and guard when the result file
+or a journal is loaded (``classify``), so records written under an older rule follow this one.
+A run *ends* with status breakup or failed otherwise (a run that needs more than
+MAX_STEPS[sigma_r] steps is crawling towards a singularity with a collapsing step and counts as
+ended); its end state is named from the guard that fired
 (configs' dynamics.guards thresholds, ehdframe.timeloop.guards) or the integrator's message,
 and the last shape is checked for a self-intersecting meridian.  The volume guard (failed: the
 shape is no longer resolved) is not a breakup: for such an end the run is repeated with the
@@ -65,12 +71,18 @@ CASES = {
     "neo_hookean_sr10": ("fig19_breakup_ca0.5_sr10_neohookean.yaml", 0.50,
                          "numerical singularity at Ca = 0.5, likely an artifact", (0.40, 0.50)),
 }
-#: step budget of a run: a run still crawling with tiny steps after MAX_STEPS (more than twice
-#: the steps of any run that survived or reached a guard) counts as a time-step collapse
-MAX_STEPS = 1500
+#: step budget of a run per sigma_r: a run still crawling with tiny steps after MAX_STEPS (more
+#: than twice the steps of any run of that sigma_r that survived or reached a guard: the oblate
+#: phase at 0.1 ends within 700 steps; a sigma_r = 10 approach to a steady state near the
+#: threshold takes up to about 3100) counts as a time-step collapse
+MAX_STEPS = {0.1: 1500, 10.0: 6500}
 #: relaxed volume guard of the repeat of a volume-guard end
 VOLUME_PROBE = 0.5
 T_MAX = {0.1: 1500.0, 10.0: 1500.0}
+#: the outcome of a run that reached t_max with neither a guard nor a steady state (survives)
+UNSETTLED = "unsettled: no guard, no steady state by t_max"
+#: interval of the DD history kept in the record of an unsettled run
+TRACE_DT = 25.0
 #: what each guard means (ehdframe.timeloop.guards)
 GUARD_NAMES = {
     "axis": "self-intersection (meridian crossed the axis)",
@@ -92,7 +104,7 @@ def base_config(case: str, n: int, ca: float, volume_drift: float | None = None)
     cfg["field"]["ca"] = float(ca)
     sr = cfg["field"]["sigma_r"]
     cfg["dynamics"].update(t_end="steady", t_max=T_MAX[sr], steady_shape_tol=1e-4,
-                           steady_electric_tol=1e-2, max_steps=MAX_STEPS)
+                           steady_electric_tol=1e-2, max_steps=MAX_STEPS[sr])
     if volume_drift is not None:
         cfg["dynamics"]["guards"] = {"volume_drift": volume_drift}
     cfg["output"] = {"every": 1.0}
@@ -130,13 +142,60 @@ def end_state(summary: dict, last_shape) -> str:
     elif "step size" in (summary.get("message") or ""):
         text = "time-step collapse (integrator step below the float spacing)"
     elif "max_steps" in (summary.get("message") or ""):
-        text = (f"time-step collapse (crawl: {MAX_STEPS} steps, over twice those of any run "
+        steps = summary.get("steps") or MAX_STEPS[0.1]
+        text = (f"time-step collapse (crawl: {steps} steps, over twice those of any run "
                 "that survived or reached a guard)")
     else:
         text = summary.get("message") or summary["status"]
     if last_shape is not None and self_intersects(*last_shape):
         text += "; the last shape's meridian intersects itself"
     return text
+
+
+def classify(record: dict) -> tuple[bool, str]:
+    """(survived, outcome) of a run from its status, message and guard: ``steady``,
+    ``completed``, ``oblate phase over`` (sigma_r = 0.1, stopped once DD is back through zero),
+    UNSETTLED (t_max reached with no guard and no steady state: no breakup within the window)
+    -- all survive -- or ``ends`` (breakup or any other failure)."""
+    status, message = record["status"], record.get("message") or ""
+    if status in ("steady", "completed"):
+        return True, status
+    if status == "interrupted" and record.get("t_transition") is not None:
+        return True, "oblate phase over"
+    if (status == "failed" and not record.get("guard")
+            and message.startswith("no steady state before t_max")):
+        return True, f"{UNSETTLED} = {record['t_final']:.4g}"
+    return False, "ends"
+
+
+def apply_classification(record: dict) -> dict:
+    """The record with ``survived`` and ``outcome`` set by :func:`classify` (an end state is
+    kept only for a run that ends)."""
+    record["survived"], record["outcome"] = classify(record)
+    if record["survived"]:
+        record.pop("end_state", None)
+    return record
+
+
+def settling_diagnosis(runner) -> dict | None:
+    """The steady criterion's view at the end of a run: sampling interval, the last sample
+    changes per block, their ratios and the three terms of the remaining-change estimate
+    (ehdframe.timeloop.settling)."""
+    import numpy as np
+
+    settling = getattr(runner, "settling", None)
+    if settling is None or len(settling.detector.samples) < 4:
+        return None
+    det, rate = settling.detector, runner.rate
+    out = {"dt": det.dt, "t_samples": det.times[-4:]}
+    for name, (sl, tol) in det.blocks.items():
+        y = [s[sl] for s in det.samples[-4:]]
+        d = [float(np.abs(b - a).max(initial=0.0)) for a, b in zip(y[:-1], y[1:])]
+        q = [d[1] / d[0] if d[0] else math.inf, d[2] / d[1] if d[1] else math.inf]
+        peak_rate = float(np.abs(rate[sl]).max(initial=0.0))
+        out[name] = {"tol": tol, "changes": d, "ratios": q, "peak_rate": peak_rate,
+                     "remaining": det.report.get(name)}
+    return out
 
 
 def one_run(case: str, n: int, ca: float, volume_drift: float | None = None) -> dict:
@@ -157,11 +216,15 @@ def one_run(case: str, n: int, ca: float, volume_drift: float | None = None) -> 
 
         def __init__(self):
             self.dd_min, self.t_min, self.t_cross, self.shape = math.inf, 0.0, None, None
+            self.trace, self.next_trace = [], 0.0
 
         def step(self, loop):
             geometry, _ = loop.sim.unpack(loop.solver.y)
             self.shape = (np.array(geometry.r), np.array(geometry.y))
             dd = geometry.deformation
+            if loop.t >= self.next_trace:
+                self.trace.append([round(float(loop.t), 3), float(dd)])
+                self.next_trace = loop.t + TRACE_DT
             if dd < self.dd_min:
                 self.dd_min, self.t_min = dd, loop.t
             if sr < 1 and self.dd_min < 0 and dd >= 0 and self.t_cross is None:
@@ -171,15 +234,14 @@ def one_run(case: str, n: int, ca: float, volume_drift: float | None = None) -> 
     decide = Decide()
     components, resolved = resolve(cfg)
     wall, cpu = time.perf_counter(), time.process_time()
-    summary = Runner(lambda: Simulation(cfg, components), cfg, resolved, None, quiet=True,
-                     observers=[decide]).run()
+    runner = Runner(lambda: Simulation(cfg, components), cfg, resolved, None, quiet=True,
+                    observers=[decide])
+    summary = runner.run()
     wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
     if summary["status"] == "interrupted" and decide.t_cross is None:
         raise KeyboardInterrupt(f"{case} N={n} Ca={ca:g}: interrupted, not recorded")
-    survived = (summary["status"] in ("steady", "completed")
-                or (summary["status"] == "interrupted" and decide.t_cross is not None))
     record = {"case": case, "n": n, "ca": float(ca), "status": summary["status"],
-              "survived": bool(survived), "message": summary["message"],
+              "message": summary["message"],
               "t_final": summary["t_final"], "dd_max": summary["dd_max"],
               "t_dd_max": summary["t_dd_max"], "dd_min": summary["dd_min"],
               "t_dd_min": summary["t_dd_min"], "dd_final": summary["dd_final"],
@@ -188,10 +250,15 @@ def one_run(case: str, n: int, ca: float, volume_drift: float | None = None) -> 
               "wall_s": round(wall, 1), "cpu_s": round(cpu, 1)}
     if volume_drift is not None:
         record["volume_guard"] = volume_drift
-    if not survived:
-        record["end_state"] = end_state(summary, decide.shape)
     if decide.t_cross is not None:
         record["t_transition"] = decide.t_cross
+    apply_classification(record)
+    if not record["survived"]:
+        record["end_state"] = end_state(summary, decide.shape)
+    elif record["outcome"].startswith(UNSETTLED):
+        record["dd_trace"] = decide.trace + [[round(float(summary["t_final"]), 3),
+                                              summary["dd_final"]]]
+        record["settling"] = settling_diagnosis(runner)
     return record
 
 
@@ -199,6 +266,8 @@ def one_run(case: str, n: int, ca: float, volume_drift: float | None = None) -> 
 def load(cache: Path | None = None) -> dict:
     """The result file's runs, plus those journalled in ``cache`` by an unfinished ``run``."""
     data = json.loads(RESULTS.read_text()) if RESULTS.exists() else {"runs": [], "brackets": []}
+    for rec in data["runs"]:
+        apply_classification(rec)
     if cache is not None and cache.is_dir():
         seen = {(r["case"], r["n"], r.get("volume_guard"), r["ca"]) for r in data["runs"]}
         for journal in sorted(cache.glob("*.jsonl")):
@@ -207,7 +276,7 @@ def load(cache: Path | None = None) -> dict:
                 key = (rec["case"], rec["n"], rec.get("volume_guard"), rec["ca"])
                 if key not in seen:
                     seen.add(key)
-                    data["runs"].append(rec)
+                    data["runs"].append(apply_classification(rec))
     return data
 
 
@@ -235,7 +304,8 @@ def bisect_case(case: str, ns: list[int], width: float, known: list[dict],
                     abs(r["ca"] - ca) < 1e-12:
                 return r
         rec = one_run(case, n, ca, volume_drift)
-        print(f"{case} N={n} Ca={ca:g}: {'survives' if rec['survived'] else rec['end_state']}"
+        what = f"survives ({rec['outcome']})" if rec["survived"] else rec["end_state"]
+        print(f"{case} N={n} Ca={ca:g}: {what}"
               f" ({rec['status']}, t={rec['t_final']:.4g}, {rec['cpu_s']} s CPU)", flush=True)
         runs.append(rec)
         new.append(rec)
@@ -250,6 +320,7 @@ def bisect_case(case: str, ns: list[int], width: float, known: list[dict],
             lo, hi = (round(lo - step, 6) if lo - step > 0 else round(lo / 2, 6)), lo
         while get(n, hi)["survived"]:  # widen upwards
             lo, hi = hi, round(hi + 2 * (hi - lo), 6)
+        lo, hi = tightened(runs, case, n, lo, hi)
         while hi - lo > width * (1 + 1e-9):
             mid = round(0.5 * (lo + hi), 6)
             if get(n, mid)["survived"]:
@@ -264,6 +335,15 @@ def bisect_case(case: str, ns: list[int], width: float, known: list[dict],
     return new
 
 
+def tightened(runs: list[dict], case: str, n: int, lo: float, hi: float) -> tuple[float, float]:
+    """The bracket (lo, hi] narrowed by the runs already stored at this N: the largest
+    surviving Ca inside it, then the smallest ending Ca above that."""
+    rs = [r for r in runs if (r["case"], r["n"], r.get("volume_guard")) == (case, n, None)]
+    lo = max([r["ca"] for r in rs if classify(r)[0] and lo <= r["ca"] < hi], default=lo)
+    hi = min([r["ca"] for r in rs if not classify(r)[0] and lo < r["ca"] <= hi], default=hi)
+    return lo, hi
+
+
 def brackets(data: dict) -> list[dict]:
     """The final bracket per case and N from the stored runs."""
     out = []
@@ -271,8 +351,8 @@ def brackets(data: dict) -> list[dict]:
         for n in sorted({r["n"] for r in data["runs"] if r["case"] == case}):
             rs = [r for r in data["runs"] if r["case"] == case and r["n"] == n
                   and r.get("volume_guard") is None]
-            ok = [r["ca"] for r in rs if r["survived"]]
-            bad = [r for r in rs if not r["survived"]]
+            ok = [r["ca"] for r in rs if classify(r)[0]]
+            bad = [r for r in rs if not classify(r)[0]]
             if not ok or not bad:
                 continue
             lo = max(ok)
@@ -283,9 +363,13 @@ def brackets(data: dict) -> list[dict]:
             probe = next((r for r in data["runs"] if r["case"] == case and r["n"] == n
                           and r.get("volume_guard") is not None
                           and abs(r["ca"] - hi_run["ca"]) < 1e-12), None)
+            lo_run = next(r for r in rs if r["ca"] == lo and classify(r)[0])
             row = {"case": case, "n": n, "ca_survives": lo, "ca_ends": hi_run["ca"],
                    "width": round(hi_run["ca"] - lo, 6),
-                   "consistent": all(r["ca"] < hi_run["ca"] for r in rs if r["survived"]),
+                   "survives_outcome": classify(lo_run)[1],
+                   "unsettled_ca": sorted(r["ca"] for r in rs
+                                          if classify(r)[1].startswith(UNSETTLED)),
+                   "consistent": all(r["ca"] < hi_run["ca"] for r in rs if classify(r)[0]),
                    "end_state": hi_run["end_state"], "t_end": hi_run["t_final"],
                    "dd_min_end": hi_run["dd_min"], "dd_max_end": hi_run["dd_max"],
                    "paper_ca": CASES[case][1], "paper": CASES[case][2]}
@@ -334,7 +418,10 @@ def outcome_at(data: dict, case: str, n: int, ca: float) -> str:
     run = next((r for r in data["runs"] if r["case"] == case and r["n"] == n
                 and r.get("volume_guard") is None and abs(r["ca"] - ca) < 1e-12), None)
     if run is not None:
-        if run["survived"]:
+        survived, outcome = classify(run)
+        if survived:
+            if outcome.startswith(UNSETTLED):
+                return f"survives, {outcome} (no breakup within the window)"
             return ("ends steady (no singularity)" if run["status"] == "steady" else
                     "survives the oblate phase (DD back through zero)")
         text = (f"ends: {run['end_state']} at t = {run['t_final']:.3g} (status "
@@ -373,9 +460,15 @@ def header(data: dict, case: str) -> list[str]:
     for b in rows:
         where = ("inside" if b["ca_survives"] < paper <= b["ca_ends"] else
                  "below" if paper <= b["ca_survives"] else "above")
-        lines.append(f"#   N = {b['n']}: survives at Ca = {b['ca_survives']:g}, ends at "
-                     f"{b['ca_ends']:g} ({b['end_state']} at t = {b['t_end']:.3g}); the "
-                     f"paper's {paper:g} lies {where} this bracket.")
+        unsettled = b.get("survives_outcome", "").startswith(UNSETTLED)
+        lines.append(f"#   N = {b['n']}: survives at Ca = {b['ca_survives']:g}"
+                     + (f" ({b['survives_outcome']})" if unsettled else "")
+                     + f", ends at {b['ca_ends']:g} ({b['end_state']} at t = {b['t_end']:.3g}); "
+                     f"the paper's {paper:g} lies {where} this bracket.")
+        if b.get("unsettled_ca"):
+            lines.append("#     Unsettled (no guard, no steady state by t_max; counted as "
+                         "surviving) at Ca = " + ", ".join(f"{c:g}" for c in b["unsettled_ca"])
+                         + ".")
         if "probe" in b:
             pr = b["probe"]
             lines.append(f"#     With the volume guard at {pr['volume_guard']:g}: "

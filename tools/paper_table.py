@@ -62,6 +62,8 @@ for _n in (48, 64):  # the same times under refinement
 #: the breakup brackets (tools/breakup_brackets.py) and their block of docs/validation.md
 BRACKETS = ROOT / "docs" / "breakup_brackets.json"
 BEGIN_B, END_B = "<!-- breakup-brackets:begin -->", "<!-- breakup-brackets:end -->"
+#: the outcome name of a run that reached t_max unsettled (tools/breakup_brackets.UNSETTLED)
+UNSETTLED = "unsettled: no guard, no steady state by t_max"
 #: the Fig. 18 sweep (tools/fig18_sweep_timing.py) and its block
 FIG18 = ROOT / "tools" / "results" / "fig18_sweep_timing.json"
 BEGIN_F, END_F = "<!-- fig18-sweep:begin -->", "<!-- fig18-sweep:end -->"
@@ -167,9 +169,12 @@ def render_brackets(data: dict) -> str:
             p = row["probe"]
             end += (f"; with the volume guard at {p['volume_guard']:g}: {_cell(p['end_state'])} "
                     f"at t = {p['t_final']:.4g}")
+        survives = f"{row['ca_survives']:g}"
+        if row.get("survives_outcome", "").startswith(UNSETTLED):
+            survives += f" ({_cell(row['survives_outcome'])})"
         rows_out.append((order.get(row["case"], 9), row["n"],
                          f"| {CASE_NAMES.get(row['case'], row['case'])} | {row['paper_ca']:g} "
-                         f"({row['paper']}) | {row['n']} | {row['ca_survives']:g} | "
+                         f"({row['paper']}) | {row['n']} | {survives} | "
                          f"{row['ca_ends']:g} | {end} | DD_min {row['dd_min_end']:.3f}, "
                          f"DD_max {row['dd_max_end']:.3f} |"))
     done = {(r["case"], r["n"]) for r in data.get("brackets", [])}
@@ -193,6 +198,19 @@ def render_brackets(data: dict) -> str:
                 + " | - |"))
             done.add((case, n))
     lines += [line for _, _, line in sorted(rows_out, key=lambda x: (x[0], x[1]))]
+    unsettled = {}
+    for r in data.get("runs", []):
+        if r.get("volume_guard") is None and r.get("outcome", "").startswith(UNSETTLED):
+            unsettled.setdefault((r["case"], r["n"]), []).append(r)
+    if unsettled:
+        lines += ["", "Unsettled runs (no guard fired and no steady state was reached by t_max; "
+                  "counted as surviving, no breakup within the window): " + "; ".join(
+                      f"{CASE_NAMES.get(c, c)}, N = {n}: Ca = "
+                      + ", ".join(f"{r['ca']:g}" for r in sorted(rs, key=lambda r: r["ca"]))
+                      + f" (t_max = {rs[0]['t_final']:g})"
+                      for (c, n), rs in sorted(unsettled.items(), key=lambda kv: (
+                          list(CASE_NAMES).index(kv[0][0]) if kv[0][0] in CASE_NAMES else 9,
+                          kv[0][1]))) + "."]
     missing = sorted({(c, n) for c in CASE_NAMES for n in (32, 48, 64)} - done,
                      key=lambda x: (list(CASE_NAMES).index(x[0]), x[1]))
     if missing:
