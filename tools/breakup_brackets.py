@@ -402,14 +402,24 @@ WHY = {
         "guard relaxed the velocity runs away.  This is the event the paper calls breakup; it is no",
         "pinch-off, and a volume-guard end is not reported as a breakup."),
     "skalak_sr10": (
-        "With material nodes 32 nodes pole to pole do not resolve the conical tips of the",
-        "elongated capsule at large Ca (nodes collapse at the tips, or the volume guard, not a",
-        "breakup, ends the run), so the N = 32 bracket is a resolution limit; 64 do, and the paper",
-        "used 60.  The N = 64 run of this config (breakup by node collapse at the tips):",
-        "tests/regression/test_paper_sr10_numbers.py."),
+        "Above ehdframe's threshold the nodes collapse (the metric guard) at the tips of the",
+        "elongated capsule.  The threshold shifts slightly from N = 32 to 48 (those brackets do",
+        "not overlap) and no further than the bracket width from 48 to 64 (those overlap): it",
+        "converges under refinement and is no limit of the node count.  It is an end of the",
+        "material-node parametrisation, not a pinch: whether a steady shape exists beyond",
+        "it these runs do not decide.  The paper, with 60 nodes and explicit Euler, reports",
+        "failure only near its own Ca (strain hardening); ehdframe does not reach it.  The N = 64",
+        "run of this config (node collapse at the tips): tests/regression/test_paper_sr10_numbers.py."),
     "neo_hookean_sr10": (
-        "The paper suspects its singularity at this Ca to be an artifact; the brackets at",
-        "several N test whether ehdframe's end state converges under refinement."),
+        "The paper suspects its singularity at this Ca to be an artifact; ehdframe's threshold",
+        "lies far above it and agrees within the bracket width at N = 32, 48 and 64.  Above it",
+        "the velocity runs away or the time step collapses with a self-intersecting meridian",
+        "(at N = 64 the 1 % volume guard fires first).  Near and below the threshold the N = 48",
+        "and 64 runs end unsettled at t_max; in those whose records keep the steady criterion's",
+        "view (settling, dd_trace) DD is stationary, and late in the run one integrator step",
+        "spans several samples of the criterion, whose changes then come from one step's",
+        "interpolant and look like a linear drift (ehdframe.timeloop.settling).  They count as",
+        "surviving: no breakup within the window."),
 }
 
 
@@ -465,14 +475,14 @@ def header(data: dict, case: str) -> list[str]:
                      + (f" ({b['survives_outcome']})" if unsettled else "")
                      + f", ends at {b['ca_ends']:g} ({b['end_state']} at t = {b['t_end']:.3g}); "
                      f"the paper's {paper:g} lies {where} this bracket.")
-        if b.get("unsettled_ca"):
-            lines.append("#     Unsettled (no guard, no steady state by t_max; counted as "
-                         "surviving) at Ca = " + ", ".join(f"{c:g}" for c in b["unsettled_ca"])
-                         + ".")
         if "probe" in b:
             pr = b["probe"]
             lines.append(f"#     With the volume guard at {pr['volume_guard']:g}: "
                          f"{pr['end_state']} at t = {pr['t_final']:.3g}.")
+        if b.get("unsettled_ca"):
+            lines.append("#     Unsettled (no guard, no steady state by t_max; counted as "
+                         "surviving) at Ca = " + ", ".join(f"{c:g}" for c in b["unsettled_ca"])
+                         + ".")
     if not rows:
         lines.append("#   not bracketed yet (docs/validation.md section 4).")
     lines.append(f"#   This config (N = {n_cfg}, Ca = {ca:g}): {outcome_at(data, case, n_cfg, ca)}.")

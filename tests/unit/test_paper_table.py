@@ -54,6 +54,9 @@ def test_brackets_are_recomputed_from_the_stored_runs():
     spec.loader.exec_module(tool)
     data = json.loads(paper_table.BRACKETS.read_text())
     assert tool.brackets(data) == data["brackets"]
+    for run in data["runs"]:  # every stored verdict is the tool's present classification
+        assert (run["survived"], run["outcome"]) == tool.classify(run), run
+        assert ("end_state" in run) == (not run["survived"]), run
     for row in data["brackets"]:
         assert row["ca_survives"] < row["ca_ends"] and row["consistent"]
         if "volume guard" in row["end_state"]:
