@@ -24,8 +24,10 @@ is settling with R below its tolerance (``dynamics.steady_shape_tol``,
 as settled.  When q exceeds Q_DOUBLE (dt much shorter than tau) the spacing doubles, keeping the
 samples that fall on the coarser grid (only blocks that settle consistently count), so slow
 approaches (membrane charging, t_cap ~ 500) are
-followed with few samples.  A growing, oscillating or linearly drifting state never satisfies
-the test (q >= 1 or the ratios disagree).
+followed with few samples.  The spacing is also kept at least the integrator's last step
+(doubling as above): samples inside one step would all come from that step's interpolant, whose
+changes look like a linear drift (q = 1) however fast the state decays.  A growing, oscillating
+or linearly drifting state never satisfies the test (q >= 1 or the ratios disagree).
 
 Pure bookkeeping: arrays in, a decision out; no I/O.
 """
@@ -73,8 +75,16 @@ class SettlingDetector:
 
     def _double(self) -> None:
         self.dt *= 2.0
+        if not self.times:
+            return
         self.times, self.samples = self.times[::-2][::-1], self.samples[::-2][::-1]
         self.next_t = self.times[-1] + self.dt
+
+    def follow_step(self, h: float) -> None:
+        """Double the spacing until it is at least the integrator's step h (before sampling
+        the step), so that no two samples come from one step's interpolant."""
+        while self.dt < h:
+            self._double()
 
     # -- the test --------------------------------------------------------------------------
     def block_estimate(self, sl, rate: np.ndarray) -> tuple[float, float]:
@@ -158,6 +168,7 @@ class Settling(Observer):
 
     def step(self, loop) -> None:
         det, solver = self.detector, loop.solver
+        det.follow_step(loop.h)
         if not det.due(loop.t):
             return
         dense = None

@@ -1,45 +1,59 @@
-"""A known limit of the ``remaining`` steady criterion (ehdframe/timeloop/settling.py), marked
-xfail(strict): late in a long run one integrator step can span several sampling intervals, so
-the samples come from that step's interpolant.  With a linear interpolant their changes are
-equal, the decay ratio is 1, the block counts as a linear drift, and the sampling interval
-never doubles (only a block seen settling sets the pace): a decaying state is never declared
-steady.  Seen in the neo-Hookean sigma_r = 10 runs at N = 64 of tools/breakup_brackets.py
-(docs/breakup_brackets.json: ``settling`` of the unsettled records, sample changes equal to
-seven digits, sampling interval 16 against steps of about 300).  The decaying state itself is
-declared steady when sampled exactly (first test), so the second test fails only through the
-interpolation.  Arrays only, no run."""
+"""The ``remaining`` steady criterion (ehdframe/timeloop/settling.py) when one integrator step
+spans several sampling intervals: samples inside one step come from that step's interpolant,
+their changes are equal (a linear drift to the criterion: decay ratio 1), and the sampling
+interval never doubled (only a block seen settling set the pace), so a decaying state was never
+declared steady.  Seen in the neo-Hookean sigma_r = 10 runs at N = 48 and 64 of
+tools/breakup_brackets.py (docs/breakup_brackets.json: the unsettled records, sample changes
+equal to seven digits, sampling interval 16 against steps of about 300).  The spacing now
+follows the step.  Arrays and a stand-in for the time loop, no run."""
+
+from types import SimpleNamespace
 
 import numpy as np
-import pytest
 
-from ehdframe.timeloop.settling import SettlingDetector
+from ehdframe.timeloop.settling import Settling, SettlingDetector
 
-TAU, T0, T1, DT = 700.0, 916.0, 1211.0, 16.0
+TAU, DT, TOL = 700.0, 16.0, 1e-4
 
 
 def exact(t):
-    return 1e-6 * np.exp(-t / TAU) * np.ones(4)
+    return 1e-3 * np.exp(-t / TAU) * np.ones(4)
 
 
-def one_step_interpolant(t):
-    return exact(T0) + (exact(T1) - exact(T0)) * (t - T0) / (T1 - T0)
+def rate(t):
+    return -exact(t) / TAU
 
 
-def settles(state_at) -> bool:
-    det = SettlingDetector({"shape": (slice(0, 4), 1e-4)}, dt=DT, t0=0.0)
-    det.next_t = T0 + 4.0
-    steady = False
-    while det.next_t <= T1 and not steady:
-        det.add(det.next_t, state_at(det.next_t))
-        steady = det.settled(np.full(4, 1e-12))
-    return steady
+def first_steady(step: float, t_max: float = 20000.0):
+    """Drive the Settling observer through steps of length ``step`` whose dense output is the
+    linear interpolant between the step's ends (as late in a BDF run); the time it declares
+    steady, or None."""
+    observer = Settling(SettlingDetector({"shape": (slice(0, 4), TOL)}, dt=DT, t0=0.0))
+    t = 0.0
+    while t < t_max:
+        t_old, t = t, t + step
+        y_old, y = exact(t_old), exact(t)
+
+        def dense(s, t_old=t_old, t=t, y_old=y_old, y=y):
+            return y_old + (y - y_old) * (s - t_old) / (t - t_old)
+
+        loop = SimpleNamespace(t=t, h=step, rate=rate(t),
+                               solver=SimpleNamespace(y=y, dense_output=lambda d=dense: d))
+        observer.step(loop)
+        if observer.steady:
+            return t
+    return None
 
 
-def test_a_decaying_state_sampled_exactly_settles():
-    assert settles(exact)
+def test_steps_shorter_than_the_sampling_interval_settle():
+    t_stop = first_steady(step=4.0)
+    assert t_stop is not None and np.abs(exact(t_stop)).max() < TOL
 
 
-@pytest.mark.xfail(strict=True, reason="samples inside one integrator step look like a linear "
-                   "drift to the remaining-change criterion (see the module docstring)")
-def test_a_decaying_state_sampled_inside_one_step_settles():
-    assert settles(one_step_interpolant)
+def test_steps_longer_than_the_sampling_interval_settle():
+    """Steps of 300 against a sampling interval of 16: steady once the remaining change, about
+    1e-3 exp(-t/700), is below the tolerance (it was never declared)."""
+    t_stop = first_steady(step=300.0)
+    assert t_stop is not None
+    assert np.abs(exact(t_stop)).max() < TOL
+    assert np.abs(exact(t_stop)).max() > TOL / 100  # and not long after
