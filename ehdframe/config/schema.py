@@ -242,7 +242,8 @@ class DynamicsConfig(Section):
         "E0 a (potentials) and eps_e eps0 E0 (charges).", "steady_electric_tol > 0")
     steady_sample_dt: PositiveFloat = spec(
         1.0, "steady_criterion remaining: first interval at which the state is sampled (it "
-        "doubles while the changes decay slowly); time units.", "steady_sample_dt > 0")
+        "doubles while the changes decay slowly, and until it is at least the integrator's last "
+        "step); time units.", "steady_sample_dt > 0")
     guards: GuardsConfig = spec(GuardsConfig, "Breakup and failure guards.", "a mapping")
 
 
