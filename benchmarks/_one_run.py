@@ -7,8 +7,11 @@ import json
 import resource
 import sys
 
-from ehdframe.config import load_config, resolve
-from ehdframe.simulation import run_simulation
+from ehdframe.blas import limit_blas_threads
+
+limit_blas_threads()  # before numpy loads (as the command line does)
+from ehdframe.config import load_config, resolve  # noqa: E402
+from ehdframe.simulation import run_simulation  # noqa: E402
 
 
 

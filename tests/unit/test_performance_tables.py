@@ -79,3 +79,14 @@ def test_run_times_table_is_current():
     assert run_times.BEGIN in text
     assert run_times.rendered_doc(text, result) == text, (
         "docs/performance.md is stale: run python docs/examples/run_times.py --render-only")
+
+
+def test_stress_map_table_is_current():
+    spec = importlib.util.spec_from_file_location("stress_map", ROOT / "tools" / "stress_map.py")
+    stress_map = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(stress_map)
+    result = json.loads(stress_map.RESULT.read_text())
+    text = stress_map.DOC.read_text(encoding="utf-8")
+    assert stress_map.BEGIN in text
+    assert stress_map.rendered_doc(text, result) == text, (
+        "docs/stability.md is stale: run python tools/stress_map.py --render-only")
