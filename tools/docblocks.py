@@ -5,13 +5,21 @@ from __future__ import annotations
 from pathlib import Path
 
 
-def replace_block(path: str | Path, begin: str, end: str, text: str) -> None:
-    """Write ``text`` between the markers ``begin`` and ``end`` of the file at ``path``
-    (the markers stay; ValueError when either is missing)."""
-    path = Path(path)
-    doc = path.read_text()
+def replaced_block(doc: str, begin: str, end: str, text: str) -> str:
+    """``doc`` with ``text`` between the markers ``begin`` and ``end`` (the markers stay;
+    ValueError when either is missing)."""
     if begin not in doc or end not in doc:
-        raise ValueError(f"{path}: markers {begin!r} / {end!r} not found")
+        raise ValueError(f"markers {begin!r} / {end!r} not found")
     head, rest = doc.split(begin, 1)
     _, tail = rest.split(end, 1)
-    path.write_text(f"{head}{begin}\n{text}\n{end}{tail}")
+    return f"{head}{begin}\n{text}\n{end}{tail}"
+
+
+def replace_block(path: str | Path, begin: str, end: str, text: str) -> None:
+    """Write ``text`` between the markers ``begin`` and ``end`` of the file at ``path``
+    (the markers stay; ValueError naming the file when either is missing)."""
+    path = Path(path)
+    try:
+        path.write_text(replaced_block(path.read_text(), begin, end, text))
+    except ValueError as exc:
+        raise ValueError(f"{path}: {exc}") from None

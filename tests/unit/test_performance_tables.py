@@ -3,6 +3,8 @@
 
 import importlib.util
 import json
+
+import pytest
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -69,24 +71,21 @@ def test_benchmark_scripts_run_single_threaded_blas():
         assert out[0] == "1", (script, out)
 
 
-def test_run_times_table_is_current():
-    spec = importlib.util.spec_from_file_location("run_times",
-                                                  ROOT / "docs" / "examples" / "run_times.py")
-    run_times = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(run_times)
-    result = json.loads(run_times.RESULT.read_text())
-    text = run_times.DOC.read_text(encoding="utf-8")
-    assert run_times.BEGIN in text
-    assert run_times.rendered_doc(text, result) == text, (
-        "docs/performance.md is stale: run python docs/examples/run_times.py --render-only")
+def _tool(path: str):
+    """The module of a script of the repository (loaded by path: scripts are no package)."""
+    spec = importlib.util.spec_from_file_location(Path(path).stem, ROOT / path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
-def test_stress_map_table_is_current():
-    spec = importlib.util.spec_from_file_location("stress_map", ROOT / "tools" / "stress_map.py")
-    stress_map = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(stress_map)
-    result = json.loads(stress_map.RESULT.read_text())
-    text = stress_map.DOC.read_text(encoding="utf-8")
-    assert stress_map.BEGIN in text
-    assert stress_map.rendered_doc(text, result) == text, (
-        "docs/stability.md is stale: run python tools/stress_map.py --render-only")
+@pytest.mark.parametrize("script", ["docs/examples/run_times.py", "tools/stress_map.py"])
+def test_generated_run_tables_are_current(script):
+    """The run-times table of docs/performance.md and the stress map of docs/stability.md match
+    their result files."""
+    tool = _tool(script)
+    result = json.loads(tool.RESULT.read_text())
+    text = tool.DOC.read_text(encoding="utf-8")
+    assert tool.BEGIN in text
+    assert tool.rendered_doc(text, result) == text, (
+        f"{tool.DOC.name} is stale: run python {script} --render-only")
