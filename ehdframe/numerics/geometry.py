@@ -109,10 +109,11 @@ class Geometry:
 
     @cached_property
     def deformation(self) -> float:
-        """DD = (L - B)/(L + B): L the extent along the axis, B the largest diameter."""
-        y_f, r_f = self._fine
-        length = y_f.max() - y_f.min()
-        breadth = 2.0 * r_f.max()
+        """DD = (L - B)/(L + B): L the extent along the axis, B the largest diameter, both of
+        the interpolated meridian (extrema between the nodes included)."""
+        sp = self.spectral
+        length = sp.maximum(self.y, "even") + sp.maximum(-self.y, "even")
+        breadth = 2.0 * sp.maximum(self.r, "odd")
         return float((length - breadth) / (length + breadth))
 
     @cached_property

@@ -19,6 +19,8 @@ import numpy as np
 
 #: points per block when building interpolation matrices (bounds the temporaries)
 INTERPOLATION_BLOCK = 4096
+#: Newton steps and the step (in alpha) that ends them in :meth:`SpectralMeridian.maximum`
+MAXIMUM_ITERATIONS, MAXIMUM_TOLERANCE = 12, 1e-14
 
 
 def periodic_cardinal(x: np.ndarray, n: int) -> np.ndarray:
@@ -109,6 +111,56 @@ class SpectralMeridian:
             fine = np.linspace(0.0, np.pi, points)
             cache[points] = (self.interpolation(fine, "even"), self.interpolation(fine, "odd"))
         return cache[points]
+
+    def derivative_interpolation(self, x: np.ndarray, parity: str) -> np.ndarray:
+        """Matrix mapping nodal values of a field of the given parity to the derivative
+        d/dalpha of its interpolant at x (shape ``x.shape + (N+1,)``)."""
+        if parity == "even":
+            return self.interpolation(x, "odd") @ self.d_even
+        return self.interpolation(x, "even") @ self.d_odd
+
+    def maximum(self, values: np.ndarray, parity: str) -> float:
+        """Largest value over [0, pi] of the interpolant of a nodal field of the given parity.
+
+        The largest of 8N + 1 equispaced samples (error O(spacing^2) where the maximum falls
+        between samples), refined by Newton's method on the derivative of the interpolant's
+        cosine (even) or sine (odd) series within one spacing of it, so the result is the
+        interpolant's maximum to rounding; never below the sampled one.
+        """
+        points = 8 * self.n + 1
+        even, odd = self.fine_interpolation(points)
+        samples = (even if parity == "even" else odd) @ values
+        k = int(np.argmax(samples))
+        best, h = float(samples[k]), np.pi / (points - 1)
+        modes = self.mode_numbers(parity)
+        coefficients = self.analysis(parity) @ values
+        first, second = modes * coefficients, -(modes**2) * coefficients
+        wave, other = (np.cos, np.sin) if parity == "even" else (np.sin, np.cos)
+        sign = -1.0 if parity == "even" else 1.0  # d/da cos = -sin, d/da sin = cos
+        alpha = start = k * h
+        for _ in range(MAXIMUM_ITERATIONS):
+            curvature = second @ wave(modes * alpha)
+            if not curvature < 0.0:
+                break
+            step = sign * (first @ other(modes * alpha)) / curvature
+            alpha = min(max(alpha - step, start - h, 0.0), start + h, np.pi)
+            if abs(step) < MAXIMUM_TOLERANCE:
+                break
+        return max(best, float(coefficients @ wave(modes * alpha)))
+
+    def analysis(self, parity: str) -> np.ndarray:
+        """Nodal values -> coefficients of the interpolant's cosine series (even, k = 0..N)
+        or sine series (odd, k = 1..N-1, from the interior nodes); see mode_numbers."""
+        cache = self.__dict__.setdefault("_analysis", {})
+        if parity not in cache:
+            n, j = self.n, np.arange(self.n + 1)
+            k = self.mode_numbers(parity)
+            if parity == "even":
+                cache[parity] = np.linalg.inv(np.cos(np.outer(j, k) * np.pi / n))
+            else:
+                inner = np.linalg.inv(np.sin(np.outer(j[1:-1], k) * np.pi / n))
+                cache[parity] = np.pad(inner, ((0, 0), (1, 1)))
+        return cache[parity]
 
     # -- integration ----------------------------------------------------------------------------
     def meridional_stretch(self, geometry, reference) -> np.ndarray:

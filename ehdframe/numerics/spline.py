@@ -118,6 +118,19 @@ class SplineMeridian(SpectralMeridian):
         j, t = self._locate(x)
         return self.local_rows(j, t, parity, derivative=True)
 
+    def maximum(self, values: np.ndarray, parity: str) -> float:
+        """Largest value over [0, pi] of the spline of a nodal field: the largest of 8N + 1
+        samples, refined by sampling 16 times more finely around it, three times (the
+        error of the sampled maximum, O(spacing^2), falls by 16^6)."""
+        x = np.linspace(0.0, np.pi, 8 * self.n + 1)
+        spacing = x[1]
+        for _ in range(4):
+            samples = self.interpolation(x, parity) @ values
+            best = int(np.argmax(samples))
+            x = np.clip(np.linspace(x[best] - spacing, x[best] + spacing, 33), 0.0, np.pi)
+            spacing /= 16.0
+        return float(samples[best])
+
     @cached_property
     def _element_integrals(self) -> np.ndarray:
         """(N, 2N): periodic values -> Int over element j of the spline,
