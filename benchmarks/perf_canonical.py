@@ -19,7 +19,8 @@ Three groups of cases:
   (benchmarks/time_vs_error.py's ``default_*`` cases), their error measured as that table
   measures it, max over t = 0, 5, ..., 3000 of |DD - DD_ref| against the table's stored
   reference run (benchmarks/results/time_vs_error_runs/reference.json, the ``reference``
-  preset); perf_report.py compares the two codes at equal error.
+  preset), DD measured by this checkout on each run's snapshots (every 5); perf_report.py
+  compares the two codes at equal error.
 * ``neo_hookean``: neo-Hookean membrane, sigma_r = 10, Ca = 1, to t = 600 (the slow case of
   docs/stability.md); its "error" is the largest snapshot difference in DD from the baseline
   checkout's run of the same case (the two codes agree to it).
@@ -75,13 +76,14 @@ def table_cases() -> dict[str, list[str]]:
 
 def table_error(run: dict, reference: dict) -> float:
     """time_vs_error.py's error: max over the reference's sample times (reached) of
-    |DD - DD_ref|, the run's DD interpolated linearly in its time series."""
+    |DD - DD_ref|, the run's DD measured by this checkout on its snapshots (taken at those
+    times), so that both checkouts' shapes are measured alike."""
     import numpy as np
 
     grid = np.asarray(reference["sample_t"])
     reached = grid[grid <= run["t_final"] + 1e-9]
     dd_ref = np.asarray(reference["sample_dd"])[:reached.size]
-    return float(np.abs(np.interp(reached, run["series_t"], run["series_dd"]) - dd_ref).max())
+    return float(np.abs(np.interp(reached, run["t"], run["dd"]) - dd_ref).max())
 
 
 NEO_HOOKEAN = {
@@ -98,8 +100,6 @@ def worker(root: Path, overrides: list[str]) -> dict:
 
     from ehdframe.config import load_config, resolve
     from ehdframe.io.writer import read_snapshots, read_timeseries
-    from ehdframe.numerics.geometry import Geometry
-    from ehdframe.numerics.spectral import SpectralMeridian
     from ehdframe.simulation import run_simulation
 
     cfg = load_config(str(root / CANONICAL), overrides)
@@ -110,13 +110,12 @@ def worker(root: Path, overrides: list[str]) -> dict:
         wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
         snaps = read_snapshots(outdir)
         series = read_timeseries(outdir)
-    sp = SpectralMeridian(snaps["r"].shape[1] - 1)
-    dd = [Geometry(sp, y, r).deformation for y, r in zip(snaps["y"], snaps["r"])]
     counts = {k: v for k, v in summary.items() if isinstance(v, (int, float)) and
               any(word in k for word in ("step", "eval", "jac", "lu"))}
     return {"wall_s": wall, "cpu_s": cpu, "status": summary.get("status"), **counts,
             "t_final": summary.get("t_final"), "dd_final": summary.get("dd_final"),
-            "t": np.asarray(snaps["t"]).tolist(), "dd": np.asarray(dd).tolist(),
+            "t": np.asarray(snaps["t"]).tolist(), "snapshot_y": np.asarray(snaps["y"]).tolist(),
+            "snapshot_r": np.asarray(snaps["r"]).tolist(),
             "series_t": np.asarray(series["t"]).tolist(),
             "series_dd": np.asarray(series["dd"]).tolist()}
 
@@ -126,7 +125,22 @@ def measure(root: Path, overrides: list[str]) -> dict:
            "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
     done = subprocess.run([sys.executable, __file__, "--worker", str(root), *overrides],
                           env=env, cwd=root, capture_output=True, text=True, check=True)
-    return json.loads(done.stdout.strip().splitlines()[-1])
+    return measured_dd(json.loads(done.stdout.strip().splitlines()[-1]))
+
+
+def measured_dd(run: dict) -> dict:
+    """The run with ``dd`` at its snapshots measured by this checkout's Geometry (the same
+    measurement for both checkouts' shapes), the snapshot shapes dropped."""
+    import numpy as np
+
+    sys.path.insert(0, str(HERE))
+    from ehdframe.numerics.geometry import Geometry
+    from ehdframe.numerics.spectral import SpectralMeridian
+
+    y, r = np.asarray(run.pop("snapshot_y")), np.asarray(run.pop("snapshot_r"))
+    sp = SpectralMeridian(r.shape[1] - 1)
+    run["dd"] = [Geometry(sp, yk, rk).deformation for yk, rk in zip(y, r)]
+    return run
 
 
 def error(run: dict, reference: dict) -> float:

@@ -18,11 +18,14 @@ from __future__ import annotations
 import numpy as np
 
 
-def frozen_flow_jacobian(sim, t: float, state: np.ndarray) -> np.ndarray:
+def frozen_flow_jacobian(sim, t: float, state: np.ndarray,
+                         resolve_electric: bool = True) -> np.ndarray:
     """d(rate)/d(state) of ``sim`` (a :class:`ehdframe.simulation.Simulation`) at ``state``, by
     forward differences (relative step 1e-7) with the Stokes operators of the current shape:
-    each shape column re-solves the electric problem on its perturbed shape, each electric
-    column on the current shape; both include the electrostatics model's transport term."""
+    each shape column re-solves the electric problem on its perturbed shape (with
+    ``resolve_electric=False`` it keeps the current shape's electric solution and traction),
+    each electric column on the current shape; both include the electrostatics model's
+    transport term."""
     c = sim.components
     sim._set_field(t)
     geometry, electric = sim.unpack(state)
@@ -49,8 +52,8 @@ def frozen_flow_jacobian(sim, t: float, state: np.ndarray) -> np.ndarray:
         trial[j] += step
         if j < n_shape:
             g_j, _ = sim.unpack(trial)
-            es_j = c.electrostatics.evaluate(g_j, sim.discretisation.operators(g_j),
-                                             electric)
+            es_j = (c.electrostatics.evaluate(g_j, sim.discretisation.operators(g_j), electric)
+                    if resolve_electric else es)
             rate = sim._frozen_flow_rate(g_j, operators, electric, es_j)
         else:
             e_j = trial[n_shape:].reshape(electric.shape)

@@ -212,10 +212,15 @@ class Simulation:
 
     def jacobian(self, t: float, state: np.ndarray) -> np.ndarray:
         """The frozen-flow-operator Jacobian of the right-hand side
-        (:func:`ehdframe.jacobian.frozen_flow_jacobian`)."""
+        (:func:`ehdframe.jacobian.frozen_flow_jacobian`), its shape columns re-solving the
+        electric problem as ``numerics.jacobian_shape_electric`` says."""
         from ehdframe.jacobian import frozen_flow_jacobian
 
-        return frozen_flow_jacobian(self, t, state)
+        numerics = self.cfg.numerics
+        choice = numerics.jacobian_shape_electric
+        resolve = choice == "resolve" or (choice == "auto" and self.cfg.geometry.n
+                                          <= numerics.jacobian_resolve_max_n)
+        return frozen_flow_jacobian(self, t, state, resolve_electric=resolve)
 
 
 def run_simulation(cfg, components, resolved: dict, outdir, quiet: bool = False,

@@ -284,6 +284,16 @@ class NumericsConfig(Section):
         "electric problem re-solved on each perturbed shape (cheap, approximate) or full "
         "finite differences of the right-hand side (one evaluation per unknown).",
         "frozen, finite_difference")
+    jacobian_shape_electric: Literal["auto", "resolve", "hold"] = spec(
+        "auto", "Shape columns of the frozen Jacobian: re-solve the electric problem on each "
+        "perturbed shape (resolve: one Laplace assembly per column, O(N^3) per Jacobian, fewer "
+        "Newton failures and Jacobians), or hold the electric solution and its traction "
+        "(hold: O(N^2) per Jacobian); auto: resolve up to n = "
+        "jacobian_resolve_max_n, hold above.", "auto, resolve, hold")
+    jacobian_resolve_max_n: int = spec(
+        48, "Largest geometry.n at which jacobian_shape_electric: auto re-solves the electric "
+        "problem in the Jacobian's shape columns.", "1 <= jacobian_resolve_max_n <= 4096",
+        ge=1, le=4096)
 
 
 class OutputConfig(Section):

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ehdframe.numerics.dense import lu_factor, lu_solve
+from ehdframe.numerics.dense import block_2x2, lu_factor, lu_solve
 from ehdframe.numerics.operators import BoundaryOperators
 
 
@@ -47,8 +47,7 @@ class TransmissionSolver:
         eye = np.eye(S.shape[0])
         self._half_plus_d = 0.5 * eye + D
         self._s = S
-        matrix = np.block([[0.5 * eye + D, -(self.a_out / self.a_in) * S],
-                           [0.5 * eye - D, S]])
+        matrix = block_2x2(self._half_plus_d, -(self.a_out / self.a_in) * S, 0.5 * eye - D, S)
         self._lu = lu_factor(matrix)
 
     @property

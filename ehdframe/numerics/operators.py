@@ -12,6 +12,7 @@ from functools import cached_property
 
 import numpy as np
 
+from ehdframe.numerics.dense import block_2x2
 from ehdframe.numerics.geometry import Geometry
 from ehdframe.numerics.quadrature import TargetQuadrature
 from ehdframe.numerics.ring_kernels import RingPairs
@@ -111,7 +112,7 @@ class SingleAndDoubleLayers:
         m_yy, m_yr, m_ry, m_rr = self.pairs.stokeslet
         a_yy, a_ry = self._assemble({"yy": m_yy, "ry": m_ry}, "even")
         a_yr, a_rr = self._assemble({"yr": m_yr, "rr": m_rr}, "odd")
-        return np.block([[a_yy, a_yr], [a_ry, a_rr]])
+        return block_2x2(a_yy, a_yr, a_ry, a_rr)
 
     def transmission(self, a_in: float, a_out: float = 1.0):
         """The electrostatic transmission solver of a shape's operators for this flux ratio
@@ -179,4 +180,4 @@ class BoundaryOperators(SingleAndDoubleLayers):
             q_yy, q_yr, q_ry, q_rr = ring_stresslet_closed(p, n_y, n_r, near=near)
         a_yy, a_ry = self._assemble({"yy": q_yy, "ry": q_ry}, "even")
         a_yr, a_rr = self._assemble({"yr": q_yr, "rr": q_rr}, "odd")
-        return np.block([[a_yy, a_yr], [a_ry, a_rr]]) / (4 * np.pi)
+        return block_2x2(a_yy, a_yr, a_ry, a_rr) / (4 * np.pi)

@@ -109,3 +109,37 @@ def test_jacobian_carries_the_transport_of_the_electric_state():
     rows = slice(n_shape, None)
     assert np.abs(plain[rows, :n_shape]).max() > 1.0  # the transport's shape dependence
     assert np.abs(jac[rows] - plain[rows]).max() < 2e-2 * np.abs(plain[rows]).max()
+
+
+def _held_electric_jacobian(sim, state):
+    """The frozen-flow-operator Jacobian with the shape columns' electric solution and
+    traction held at the current shape's (written out)."""
+    c = sim.components
+    geometry, electric = sim.unpack(state)
+    operators = sim._operators(geometry)
+    es = c.electrostatics.evaluate(geometry, operators, electric)
+    n_shape = sim.discretisation.shape_size
+    base = sim._frozen_flow_rate(geometry, operators, electric, es)
+    jac = _plain_jacobian(sim, state)
+    for j in range(n_shape):
+        step = 1e-7 * max(1.0, abs(state[j]))
+        trial = state.copy()
+        trial[j] += step
+        g_j, _ = sim.unpack(trial)
+        jac[:, j] = (sim._frozen_flow_rate(g_j, operators, electric, es) - base) / step
+    return jac
+
+
+def test_jacobian_choice_of_the_shape_columns_electric_solve():
+    """auto re-solves the electric problem in the shape columns up to
+    numerics.jacobian_resolve_max_n and holds it above; hold and resolve are what they say."""
+    sim, state = _deformed()
+    plain, held = _plain_jacobian(sim, state), _held_electric_jacobian(sim, state)
+    scale = np.abs(plain).max()
+    assert np.abs(plain - held).max() > 1e-3 * scale  # the electric shape sensitivity matters
+    for overrides, expected in ((["numerics.jacobian_shape_electric=hold"], held),
+                                (["numerics.jacobian_shape_electric=resolve"], plain),
+                                (["numerics.jacobian_resolve_max_n=15"], held),
+                                (["numerics.jacobian_resolve_max_n=16"], plain)):
+        sim_o, state_o = _deformed(overrides)
+        assert np.abs(sim_o.jacobian(0.0, state_o) - expected).max() <= 1e-12 * scale, overrides
