@@ -138,18 +138,22 @@ MATCH = 1.01
 
 
 def equal_error_speedups(data: dict) -> dict[str, float | None]:
-    """Per point of the baseline in group ``table``: its CPU time over that of the cheapest run of
-    this code whose error is at most the point's, to MATCH (None when no run of this code is
-    that accurate).  No interpolation: both are measured runs."""
+    """Per point of the baseline in group ``table``, at its error e: the CPU time of the
+    baseline's cheapest run with error at most e (the point itself or a cheaper one: the
+    baseline at its best) over that of this code's cheapest run with error at most e, to MATCH
+    (None when no run of this code is that accurate).  No interpolation: all are measured
+    runs."""
     names = _runs(data, "table")
     ours = [data["this"][n] for n in names if n in data.get("this", {})]
+    theirs = [data["baseline"][n] for n in names if n in data.get("baseline", {})]
     out = {}
     for name in names:
         base = data.get("baseline", {}).get(name)
         if base is None:
             continue
+        best_base = min(r["cpu_s"] for r in theirs if r["error"] <= base["error"])
         good = [r["cpu_s"] for r in ours if r["error"] <= MATCH * base["error"]]
-        out[name] = base["cpu_s"] / min(good) if good else None
+        out[name] = best_base / min(good) if good else None
     return out
 
 
@@ -161,9 +165,10 @@ def table_section(data: dict) -> list[str]:
              "The `default_*` cases of `benchmarks/time_vs_error.py` (canonical case, t = 0..3000), "
              "each code in its own process, the cases interleaved; error as that table measures "
              f"it ({data['table']['error']}, reference `{data['table']['reference']}`).  "
-             "Speed-up at equal error, per point of the baseline: its CPU time over that of the "
-             "cheapest run of this code whose error is at most the point's (within 1 %; n/a: no "
-             "run of this code is that accurate).",
+             "Speed-up at equal error, per point of the baseline: the CPU time of the baseline's "
+             "cheapest run at least as accurate as the point over that of the cheapest run of "
+             "this code at least as accurate (within 1 %; n/a: no run of this code is that "
+             "accurate).",
              "", *HEADER]
     for name in names:
         for key, label in (("this", "this code"), ("baseline", "before")):

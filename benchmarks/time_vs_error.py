@@ -66,8 +66,14 @@ CASES = {
                                          "dynamics.atol=1e-5"]),
     "default_n16_rtol1e-5": ("default", ["geometry.n=16", "dynamics.rtol=1e-5",
                                          "dynamics.atol=1e-6"]),
+    "default_n16_rtol1e-6": ("default", ["geometry.n=16"]),  # N = 16's spatial error
+    "default_n18_rtol3e-6": ("default", ["geometry.n=18", "dynamics.rtol=3e-6",
+                                         "dynamics.atol=3e-7"]),
+    "default_n18_rtol1e-6": ("default", ["geometry.n=18"]),  # the shipped canonical config
+    "default_n20_rtol3e-6": ("default", ["geometry.n=20", "dynamics.rtol=3e-6",
+                                         "dynamics.atol=3e-7"]),
     "default_n24_rtol1e-5": ("default", ["geometry.n=24", "dynamics.rtol=1e-5"]),
-    "default_n24_rtol1e-6": ("default", ["geometry.n=24"]),  # the shipped canonical config
+    "default_n24_rtol1e-6": ("default", ["geometry.n=24"]),
     "default_n24_rtol1e-8": ("default", ["geometry.n=24", "dynamics.rtol=1e-8",
                                          "dynamics.atol=1e-10"]),  # N = 24's spatial error
     "default_n32_rtol1e-5": ("default", ["geometry.n=32", "dynamics.rtol=1e-5"]),  # Fig. 18's

@@ -42,7 +42,7 @@ def test_preset_in_the_file_contradicted_by_the_file_is_an_error(tmp_path):
     lines = str(info.value).splitlines()
     assert [line.split(":")[0] for line in lines] == ["geometry.n", "dynamics.rtol",
                                                       "dynamics.atol"]
-    assert lines[0] == ("geometry.n: 24 — numerics.preset 'reference' sets 64; allowed: "
+    assert lines[0] == ("geometry.n: 18 — numerics.preset 'reference' sets 64; allowed: "
                         "remove geometry.n (or give it with --set, which overrides the preset), "
                         "or remove numerics.preset")
     cfg = load_config(path, ["geometry.n=32", "dynamics.rtol=1e-6", "dynamics.atol=1e-7"])

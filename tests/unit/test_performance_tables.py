@@ -89,3 +89,25 @@ def test_generated_run_tables_are_current(script):
     assert tool.BEGIN in text
     assert tool.rendered_doc(text, result) == text, (
         f"{tool.DOC.name} is stale: run python {script} --render-only")
+
+
+def test_equal_error_speedup_compares_each_code_at_its_best():
+    """perf_report's speed-up at a baseline point: the baseline's cheapest run at least as
+    accurate over this code's cheapest run at least as accurate (1 % slack on this side)."""
+    spec = importlib.util.spec_from_file_location("perf_report",
+                                                  ROOT / "benchmarks" / "perf_report.py")
+    perf_report = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(perf_report)
+
+    def run(cpu, error):
+        return {"cpu_s": cpu, "error": error, "group": "table"}
+
+    data = {"table": {}, "this": {"a": run(1.0, 2e-5), "b": run(3.0, 1e-6), "c": run(9.0, 1e-9)},
+            "baseline": {"a": run(4.0, 1e-5), "b": run(2.0, 1e-6), "c": run(8.0, 1e-10)}}
+    speedups = perf_report.equal_error_speedups(data)
+    # a: the baseline's b (2.0 s) is more accurate than its a and cheaper; this code needs b
+    assert speedups["a"] == pytest.approx(2.0 / 3.0)
+    assert speedups["b"] == pytest.approx(2.0 / 3.0)
+    assert speedups["c"] is None  # no run of this code reaches 1e-10
+    data["this"]["b"]["error"] = 1.005e-6  # within the 1 % slack
+    assert perf_report.equal_error_speedups(data)["b"] == pytest.approx(2.0 / 3.0)
