@@ -62,8 +62,12 @@ CASES = {
                                          "dynamics.atol=1e-4"]),
     "default_n12_rtol3e-4": ("default", ["geometry.n=12", "dynamics.rtol=3e-4",
                                          "dynamics.atol=3e-5"]),
+    "default_n12_rtol1e-4": ("default", ["geometry.n=12", "dynamics.rtol=1e-4",
+                                         "dynamics.atol=1e-5"]),
     "default_n16_rtol1e-4": ("default", ["geometry.n=16", "dynamics.rtol=1e-4",
                                          "dynamics.atol=1e-5"]),
+    "default_n16_rtol3e-5": ("default", ["geometry.n=16", "dynamics.rtol=3e-5",
+                                         "dynamics.atol=3e-6"]),
     "default_n16_rtol1e-5": ("default", ["geometry.n=16", "dynamics.rtol=1e-5",
                                          "dynamics.atol=1e-6"]),
     "default_n16_rtol1e-6": ("default", ["geometry.n=16"]),  # N = 16's spatial error
@@ -72,13 +76,22 @@ CASES = {
     "default_n18_rtol1e-6": ("default", ["geometry.n=18"]),  # the shipped canonical config
     "default_n20_rtol3e-6": ("default", ["geometry.n=20", "dynamics.rtol=3e-6",
                                          "dynamics.atol=3e-7"]),
+    "default_n20_rtol1e-6": ("default", ["geometry.n=20"]),
     "default_n24_rtol1e-5": ("default", ["geometry.n=24", "dynamics.rtol=1e-5"]),
     "default_n24_rtol1e-6": ("default", ["geometry.n=24"]),
+    "default_n24_rtol3e-7": ("default", ["geometry.n=24", "dynamics.rtol=3e-7",
+                                         "dynamics.atol=3e-8"]),
+    "default_n24_rtol1e-7": ("default", ["geometry.n=24", "dynamics.rtol=1e-7",
+                                         "dynamics.atol=1e-8"]),
     "default_n24_rtol1e-8": ("default", ["geometry.n=24", "dynamics.rtol=1e-8",
                                          "dynamics.atol=1e-10"]),  # N = 24's spatial error
     "default_n32_rtol1e-5": ("default", ["geometry.n=32", "dynamics.rtol=1e-5"]),  # Fig. 18's
     "default_n32_rtol1e-6": ("default", ["geometry.n=32"]),
+    "default_n32_rtol1e-8": ("default", ["geometry.n=32", "dynamics.rtol=1e-8",
+                                         "dynamics.atol=1e-9"]),
     "default_n40_rtol1e-6": ("default", ["geometry.n=40"]),
+    "default_n40_rtol1e-9": ("default", ["geometry.n=40", "dynamics.rtol=1e-9",
+                                         "dynamics.atol=1e-10"]),
     "default_n48_rtol1e-8": ("default", ["geometry.n=48", "dynamics.rtol=1e-8",
                                          "dynamics.atol=1e-9"]),
 }

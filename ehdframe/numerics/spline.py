@@ -121,15 +121,19 @@ class SplineMeridian(SpectralMeridian):
     def maximum(self, values: np.ndarray, parity: str) -> float:
         """Largest value over [0, pi] of the spline of a nodal field: the largest of 8N + 1
         samples, refined by sampling 16 times more finely around it, three times (the
-        error of the sampled maximum, O(spacing^2), falls by 16^6)."""
-        x = np.linspace(0.0, np.pi, 8 * self.n + 1)
-        spacing = x[1]
-        for _ in range(4):
-            samples = self.interpolation(x, parity) @ values
+        error of the sampled maximum, O(spacing^2), falls by 16^6), unless it is at a pole."""
+        points = 8 * self.n + 1
+        even, odd = self.fine_interpolation(points)
+        samples = (even if parity == "even" else odd) @ values
+        x, spacing = np.linspace(0.0, np.pi, points), np.pi / (points - 1)
+        if parity == "even" and int(np.argmax(samples)) in (0, points - 1):
+            return float(samples.max())  # at a pole: a stationary point by parity
+        for _ in range(3):
             best = int(np.argmax(samples))
             x = np.clip(np.linspace(x[best] - spacing, x[best] + spacing, 33), 0.0, np.pi)
             spacing /= 16.0
-        return float(samples[best])
+            samples = self.interpolation(x, parity) @ values
+        return float(samples.max())
 
     @cached_property
     def _element_integrals(self) -> np.ndarray:
