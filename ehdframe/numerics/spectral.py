@@ -112,13 +112,6 @@ class SpectralMeridian:
             cache[points] = (self.interpolation(fine, "even"), self.interpolation(fine, "odd"))
         return cache[points]
 
-    def derivative_interpolation(self, x: np.ndarray, parity: str) -> np.ndarray:
-        """Matrix mapping nodal values of a field of the given parity to the derivative
-        d/dalpha of its interpolant at x (shape ``x.shape + (N+1,)``)."""
-        if parity == "even":
-            return self.interpolation(x, "odd") @ self.d_even
-        return self.interpolation(x, "even") @ self.d_odd
-
     def maximum(self, values: np.ndarray, parity: str) -> float:
         """Largest value over [0, pi] of the interpolant of a nodal field of the given parity.
 
