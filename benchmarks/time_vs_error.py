@@ -89,6 +89,8 @@ CASES = {
     "default_n32_rtol1e-6": ("default", ["geometry.n=32"]),
     "default_n32_rtol1e-8": ("default", ["geometry.n=32", "dynamics.rtol=1e-8",
                                          "dynamics.atol=1e-9"]),
+    "default_n32_rtol1e-9": ("default", ["geometry.n=32", "dynamics.rtol=1e-9",
+                                         "dynamics.atol=1e-10"]),
     "default_n40_rtol1e-6": ("default", ["geometry.n=40"]),
     "default_n40_rtol1e-9": ("default", ["geometry.n=40", "dynamics.rtol=1e-9",
                                          "dynamics.atol=1e-10"]),
