@@ -34,7 +34,7 @@ def lu_solve(factors: tuple[np.ndarray, np.ndarray], rhs: np.ndarray) -> np.ndar
 def block_2x2(top_left: np.ndarray, top_right: np.ndarray, bottom_left: np.ndarray,
               bottom_right: np.ndarray) -> np.ndarray:
     """[[top_left, top_right], [bottom_left, bottom_right]] for equal-shape blocks
-    (np.block's result, without its recursive Python checks: ~0.04 ms a call)."""
+    (np.block's result, without its recursive Python checks)."""
     rows, cols = top_left.shape
     out = np.empty((2 * rows, 2 * cols))
     out[:rows, :cols], out[:rows, cols:] = top_left, top_right
