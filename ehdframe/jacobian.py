@@ -7,8 +7,10 @@ Stokes re-assemblies.  A shape column re-solves the electric problem on its pert
 (its own Laplace operators): the Maxwell traction and the charging rate depend on the shape as
 strongly as the elastic traction does at Ca ~ 1, and without them Newton stalls at the large
 steps of the nearly steady phase (benchmarks/perf_canonical.py: neo-Hookean sigma_r = 10,
-Ca = 1 took ~5x the steps and ~40x the Jacobians with the Maxwell traction held fixed).  The
-rows of the electric unknowns carry the electrostatics model's transport term (the membrane's
+Ca = 1 took ~5x the steps and ~40x the Jacobians with the Maxwell traction held fixed).  Those
+re-solves cost one Laplace assembly per shape column, O(N^3) per Jacobian, so the caller may
+hold the current electric solution instead (``resolve_electric=False``; Simulation.jacobian
+does so above ``numerics.jacobian_resolve_max_n``).  The rows of the electric unknowns carry the electrostatics model's transport term (the membrane's
 motion relative to the nodes).  Implicit integrators use the Jacobian only to converge their
 Newton iterations; the accuracy of the solution does not depend on it.
 """

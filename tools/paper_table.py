@@ -31,6 +31,8 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tools"))
+from breakup_brackets import UNSETTLED  # noqa: E402  (the outcome of a run unsettled at t_max)
 RESULTS = ROOT / "docs" / "paper_numbers.json"
 DOC = ROOT / "docs" / "validation.md"
 BEGIN, END = "<!-- paper-numbers:begin -->", "<!-- paper-numbers:end -->"
@@ -62,8 +64,6 @@ for _n in (48, 64):  # the same times under refinement
 #: the breakup brackets (tools/breakup_brackets.py) and their block of docs/validation.md
 BRACKETS = ROOT / "docs" / "breakup_brackets.json"
 BEGIN_B, END_B = "<!-- breakup-brackets:begin -->", "<!-- breakup-brackets:end -->"
-#: the outcome name of a run that reached t_max unsettled (tools/breakup_brackets.UNSETTLED)
-UNSETTLED = "unsettled: no guard, no steady state by t_max"
 #: the Fig. 18 sweep (tools/fig18_sweep_timing.py) and its block
 FIG18 = ROOT / "tools" / "results" / "fig18_sweep_timing.json"
 BEGIN_F, END_F = "<!-- fig18-sweep:begin -->", "<!-- fig18-sweep:end -->"

@@ -116,21 +116,29 @@ class SpectralMeridian:
         """Largest value over [0, pi] of the interpolant of a nodal field of the given parity.
 
         The largest of 8N + 1 equispaced samples (error O(spacing^2) where the maximum falls
-        between samples), refined by Newton's method on the derivative of the interpolant's
-        cosine (even) or sine (odd) series within one spacing of it, so the result is the
-        interpolant's maximum to rounding; never below the sampled one.
+        between samples), refined within one spacing of it by :meth:`_refined_maximum`; never
+        below the sampled one.  A sampled maximum at a pole of an even field is kept: the pole
+        is a stationary point by parity.
         """
         points = 8 * self.n + 1
         even, odd = self.fine_interpolation(points)
         samples = (even if parity == "even" else odd) @ values
         k = int(np.argmax(samples))
-        best, h = float(samples[k]), np.pi / (points - 1)
+        if parity == "even" and k in (0, points - 1):
+            return float(samples[k])
+        h = np.pi / (points - 1)
+        return max(float(samples[k]), self._refined_maximum(values, parity, k * h, h))
+
+    def _refined_maximum(self, values: np.ndarray, parity: str, start: float,
+                         h: float) -> float:
+        """The interpolant's maximum near alpha = start: Newton's method on the derivative of
+        its cosine (even) or sine (odd) series, kept within start +- h (to rounding)."""
         modes = self.mode_numbers(parity)
         coefficients = self.analysis(parity) @ values
         first, second = modes * coefficients, -(modes**2) * coefficients
         wave, other = (np.cos, np.sin) if parity == "even" else (np.sin, np.cos)
         sign = -1.0 if parity == "even" else 1.0  # d/da cos = -sin, d/da sin = cos
-        alpha = start = k * h
+        alpha = start
         for _ in range(MAXIMUM_ITERATIONS):
             curvature = second @ wave(modes * alpha)
             if not curvature < 0.0:
@@ -139,7 +147,7 @@ class SpectralMeridian:
             alpha = min(max(alpha - step, start - h, 0.0), start + h, np.pi)
             if abs(step) < MAXIMUM_TOLERANCE:
                 break
-        return max(best, float(coefficients @ wave(modes * alpha)))
+        return float(coefficients @ wave(modes * alpha))
 
     def analysis(self, parity: str) -> np.ndarray:
         """Nodal values -> coefficients of the interpolant's cosine series (even, k = 0..N)

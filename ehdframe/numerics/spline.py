@@ -118,21 +118,16 @@ class SplineMeridian(SpectralMeridian):
         j, t = self._locate(x)
         return self.local_rows(j, t, parity, derivative=True)
 
-    def maximum(self, values: np.ndarray, parity: str) -> float:
-        """Largest value over [0, pi] of the spline of a nodal field: the largest of 8N + 1
-        samples, refined by sampling 16 times more finely around it, three times (the
-        error of the sampled maximum, O(spacing^2), falls by 16^6), unless it is at a pole."""
-        points = 8 * self.n + 1
-        even, odd = self.fine_interpolation(points)
-        samples = (even if parity == "even" else odd) @ values
-        x, spacing = np.linspace(0.0, np.pi, points), np.pi / (points - 1)
-        if parity == "even" and int(np.argmax(samples)) in (0, points - 1):
-            return float(samples.max())  # at a pole: a stationary point by parity
+    def _refined_maximum(self, values: np.ndarray, parity: str, start: float,
+                         h: float) -> float:
+        """The spline's maximum near alpha = start: sampled 16 times more finely within one
+        spacing of the best sample, three times (the error of a sampled maximum, O(spacing^2),
+        falls by 16^6)."""
+        best = start
         for _ in range(3):
-            best = int(np.argmax(samples))
-            x = np.clip(np.linspace(x[best] - spacing, x[best] + spacing, 33), 0.0, np.pi)
-            spacing /= 16.0
+            x = np.clip(np.linspace(best - h, best + h, 33), 0.0, np.pi)
             samples = self.interpolation(x, parity) @ values
+            best, h = x[int(np.argmax(samples))], h / 16.0
         return float(samples.max())
 
     @cached_property
