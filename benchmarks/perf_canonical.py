@@ -133,7 +133,8 @@ def measured_dd(run: dict) -> dict:
     measurement for both checkouts' shapes), the snapshot shapes dropped."""
     import numpy as np
 
-    sys.path.insert(0, str(HERE))
+    if str(HERE) not in sys.path:
+        sys.path.insert(0, str(HERE))
     from ehdframe.numerics.geometry import Geometry
     from ehdframe.numerics.spectral import SpectralMeridian
 
