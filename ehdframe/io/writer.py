@@ -30,6 +30,11 @@ SNAPSHOT_FIELDS = ("r", "y", "phi_m", "e_n_in", "e_n_out", "e_t_in", "e_t_out", 
 TIMESERIES_COLUMNS = ("t", "dd", "volume", "area")
 #: default bound on the snapshots.npz / timeseries.csv a resumed run reads back
 MAX_RESUME_BYTES = 8 << 30
+#: snapshots.npz is rewritten once the time since its last write exceeds this multiple of that
+#: write's duration: rewriting every snapshot costs O(T^2) over a run, this at most ~1/25 of
+#: the run time, and a hard kill loses at most that interval (recomputed from the checkpoint,
+#: which is written only when the file is complete)
+WRITE_SPACING = 25.0
 
 
 def plain(value: Any) -> Any:
@@ -139,10 +144,9 @@ class RunWriter:
             if bad:
                 raise ValueError(f"snapshot fields {bad} changed shape")
         self._snapshots.append(snap)
-        # rewriting every snapshot costs O(T^2) over a run: rewrite once the time since the
-        # last write exceeds 10x that write's duration (<= ~10 % overhead); close() and
-        # flush() always write, so a run that ends (or is interrupted) loses nothing
-        if time.perf_counter() - self._last_write >= 10.0 * self._write_cost:
+        # rewrites are spaced by WRITE_SPACING times their own duration; close() and flush()
+        # always write, so a run that ends (or is interrupted) loses nothing
+        if time.perf_counter() - self._last_write >= WRITE_SPACING * self._write_cost:
             self._write_snapshots()
 
     @property

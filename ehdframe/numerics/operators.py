@@ -53,12 +53,19 @@ def _taylor_difference(geometry: Geometry, field: np.ndarray, parity: str,
     return out
 
 
+#: the near pairs' whole Taylor sum is kept as one (pairs x N+1) matrix while it holds at most
+#: this many numbers, 8 MB per parity (one matrix-vector product per field instead of
+#: TAYLOR_ORDER; 1e5 numbers at N = 32, 7e5 at N = 64); above it the derivative stack is
+#: applied per field (the matrix would be 0.2 GB at N = 256)
+TAYLOR_MATRIX_MAX = 1 << 20
+
+
 def _taylor_rows(quadrature: TargetQuadrature, spectral, parity: str):
-    """(targets, points, powers, derivatives) for :func:`taylor_differences` at the
-    quadrature's near pairs: powers[p, k - 1] = delta_p^k / k! and the derivative matrices
-    D^k of the field's parity (k = 1..TAYLOR_ORDER), stacked; they depend only on N, so they are
-    built once per quadrature (cached on it; O(N^2) numbers, where the matrix of the whole
-    Taylor sum would hold one row per near pair, 0.4 GB at N = 256)."""
+    """(targets, points, powers, derivatives, matrix) for :func:`taylor_differences` at the
+    quadrature's near pairs: powers[p, k - 1] = delta_p^k / k!, the derivative matrices D^k of
+    the field's parity (k = 1..TAYLOR_ORDER), stacked, and ``matrix[p] = sum_k powers[p, k - 1]
+    D^k[target_p]`` when it holds at most TAYLOR_MATRIX_MAX numbers (else None); they depend
+    only on N, so they are built once per quadrature (cached on it)."""
     cache = quadrature.__dict__.setdefault("_taylor_rows", {})
     if parity not in cache:
         targets, points = np.nonzero(np.abs(quadrature.offsets) < TAYLOR_RADIUS / spectral.n)
@@ -71,14 +78,19 @@ def _taylor_rows(quadrature: TargetQuadrature, spectral, parity: str):
             kind = "odd" if kind == "even" else "even"
             term = term * offsets / k
             powers[:, k - 1], stack[k - 1] = term, deriv
-        cache[parity] = (targets, points, powers, stack)
+        matrix = None
+        if offsets.size * (spectral.n + 1) <= TAYLOR_MATRIX_MAX:
+            matrix = np.einsum("pk,kpj->pj", powers, stack[:, targets, :])
+        cache[parity] = (targets, points, powers, stack, matrix)
     return cache[parity]
 
 
 def taylor_differences(rows, field: np.ndarray) -> np.ndarray:
     """f(alpha_i + delta) - f(alpha_i) at the near pairs of ``rows`` (:func:`_taylor_rows`):
     sum_k (D^k f)(alpha_i) delta^k / k!, the same sum as :func:`_taylor_difference`."""
-    targets, _, powers, stack = rows
+    targets, _, powers, stack, matrix = rows
+    if matrix is not None:
+        return matrix @ field
     return np.einsum("pk,pk->p", powers, (stack @ field).T[targets])
 
 
@@ -161,7 +173,9 @@ class BoundaryOperators(SingleAndDoubleLayers):
         (one batched matrix product per target: (kernels x Q) @ (Q x N+1))."""
         weights = self._quad_geometry[4]
         interp = self.quadrature.interp_even if parity == "even" else self.quadrature.interp_odd
-        stacked = np.stack(list(kernels.values()), axis=1) * weights[:, None, :]
+        stacked = np.empty((weights.shape[0], len(kernels), weights.shape[1]))
+        for row, kernel in enumerate(kernels.values()):
+            np.multiply(kernel, weights, out=stacked[:, row, :])
         return list(np.matmul(stacked, interp).transpose(1, 0, 2))
 
 

@@ -65,17 +65,24 @@ def _horner(coeff: np.ndarray, b2: np.ndarray) -> np.ndarray:
 
 
 def _series_stacked(keys, s: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """The binomial series of several I_kl at once (rows in the order of ``keys``); pairs with
-    b < SERIES_SHORT_BELOW sum only the first SERIES_SHORT_TERMS terms in b^2."""
+    """The binomial series of several I_kl at once (rows in the order of ``keys``): the first
+    SERIES_SHORT_TERMS terms in b^2 for every pair, the rest only where b >= SERIES_SHORT_BELOW
+    (so the few long sums are the only ones gathered and scattered)."""
     coeff = np.array([_COEFFS[key][key[1] % 2::2] for key in keys])  # same length per row
     b2 = b * b
-    short = b < SERIES_SHORT_BELOW
-    acc = np.empty((len(keys), b.size))
-    acc[:, short] = _horner(coeff[:, :SERIES_SHORT_TERMS], b2[short])
-    acc[:, ~short] = _horner(coeff, b2[~short])
+    acc = _horner(coeff[:, :SERIES_SHORT_TERMS], b2)
+    long = np.flatnonzero(b >= SERIES_SHORT_BELOW)
+    if long.size:
+        b2_long = b2[long]
+        acc[:, long] += (_horner(coeff[:, SERIES_SHORT_TERMS:], b2_long)
+                         * b2_long ** SERIES_SHORT_TERMS)
     inv_sqrt = 1.0 / np.sqrt(s)
+    powers = {1: inv_sqrt, 3: inv_sqrt * inv_sqrt * inv_sqrt}
     for row, (k, l) in enumerate(keys):
-        acc[row] *= inv_sqrt ** k * b if l % 2 else inv_sqrt ** k
+        scale = powers.get(k)
+        if scale is None:
+            scale = powers[k] = inv_sqrt ** k
+        acc[row] *= scale * b if l % 2 else scale
     return acc
 
 

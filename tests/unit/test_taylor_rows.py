@@ -27,7 +27,10 @@ def test_taylor_rows_equal_the_derivative_recursion():
             plain = _taylor_difference(g, field, parity, targets, quad.offsets[targets, points])
             scale = np.abs(quad.offsets[targets, points])
             fast = taylor_differences(rows, field)
-            assert np.abs(fast - plain).max() <= 1e-15 * max(1.0, scale.max())
+            assert rows[4] is not None  # the whole Taylor sum as one matrix at this N
+            stacked = taylor_differences(rows[:4] + (None,), field)  # the large-N path
+            for path in (fast, stacked):
+                assert np.abs(path - plain).max() <= 1e-15 * max(1.0, scale.max())
             # the differences are the small ones: of the size of the offsets times |f'|
             slope = np.abs((sp.d_even if parity == "even" else sp.d_odd) @ field).max()
             assert np.abs(plain).max() < 2.0 * scale.max() * slope

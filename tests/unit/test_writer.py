@@ -69,8 +69,8 @@ def test_snapshots(tmp_path):
 
 
 def test_snapshot_rewrites_are_throttled_but_close_writes_all(tmp_path):
-    """Rewriting snapshots.npz on every snapshot is O(T^2): writes are spaced by 10x their own
-    cost, and close() writes whatever is held back."""
+    """Rewriting snapshots.npz on every snapshot is O(T^2): writes are spaced by WRITE_SPACING
+    times their own cost, and close() writes whatever is held back."""
     w = RunWriter(tmp_path)
     w.add_snapshot(snapshot(0.0))            # the first one is written at once
     assert read_snapshots(tmp_path)["t"].shape == (1,)
