@@ -1,18 +1,22 @@
-"""The frozen-flow-operator Jacobian that the implicit integrators use for their Newton iterations.
+"""The Jacobian that the implicit integrators use for their Newton iterations (numerics.jacobian: frozen).
 
-Columns by finite differences, with the Stokes operators of the current shape held fixed: the
-stiff parts (elasticity, bending, surface tension acting through the Stokes operator, and the
-linear electric relaxation) are captured at the cost of traction evaluations instead of 4N
-Stokes re-assemblies.  A shape column re-solves the electric problem on its perturbed shape
-(its own Laplace operators): the Maxwell traction and the charging rate depend on the shape as
-strongly as the elastic traction does at Ca ~ 1, and without them Newton stalls at the large
-steps of the nearly steady phase (benchmarks/perf_canonical.py: neo-Hookean sigma_r = 10,
-Ca = 1 took ~5x the steps and ~40x the Jacobians with the Maxwell traction held fixed).  Those
-re-solves cost one Laplace assembly per shape column, O(N^3) per Jacobian, so the caller may
-hold the current electric solution instead (``resolve_electric=False``; Simulation.jacobian
-does so above ``numerics.jacobian_resolve_max_n``).  The rows of the electric unknowns carry the electrostatics model's transport term (the membrane's
-motion relative to the nodes).  Implicit integrators use the Jacobian only to converge their
-Newton iterations; the accuracy of the solution does not depend on it.
+Columns by finite differences.  An electric column keeps the shape, so the current shape's
+Stokes operators and electric factorisation serve it exactly.  A shape column re-solves the
+electric problem on its perturbed shape (its own Laplace operators): the Maxwell traction and
+the charging rate depend on the shape as strongly as the elastic traction does at Ca ~ 1, and
+without them Newton stalls at the large steps of the nearly steady phase
+(benchmarks/perf_canonical.py: neo-Hookean sigma_r = 10, Ca = 1 took ~5x the steps and ~40x the
+Jacobians with the Maxwell traction held fixed).  With those operators built, the shape column
+also moves the flow onto its perturbed shape (``resolve_flow``: the Stokeslet shares the
+Laplace layers' ring pairs, ~30 % more per column), which removes the frozen-operator error
+from the Newton iterations; at tight tolerances (rtol 1e-9) that error made Newton fail and the
+integrator refresh the Jacobian ~3x as often.  The re-solves cost one assembly per shape column,
+O(N^3) per Jacobian, so above ``numerics.jacobian_resolve_max_n`` Simulation.jacobian holds the
+current shape's electric solution and Stokes operators instead (``resolve_electric=False``,
+``resolve_flow=False``: the frozen-flow Jacobian, O(N^2) traction evaluations).  The rows of
+the electric unknowns carry the electrostatics model's transport term (the membrane's motion
+relative to the nodes).  Implicit integrators use the Jacobian only to converge their Newton
+iterations; the accuracy of the solution does not depend on it.
 """
 
 from __future__ import annotations
@@ -20,14 +24,14 @@ from __future__ import annotations
 import numpy as np
 
 
-def frozen_flow_jacobian(sim, t: float, state: np.ndarray,
-                         resolve_electric: bool = True) -> np.ndarray:
+def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: bool = True,
+                         resolve_flow: bool = False) -> np.ndarray:
     """d(rate)/d(state) of ``sim`` (a :class:`ehdframe.simulation.Simulation`) at ``state``, by
-    forward differences (relative step 1e-7) with the Stokes operators of the current shape:
-    each shape column re-solves the electric problem on its perturbed shape (with
-    ``resolve_electric=False`` it keeps the current shape's electric solution and traction),
-    each electric column on the current shape; both include the electrostatics model's
-    transport term."""
+    forward differences (relative step 1e-7): each shape column re-solves the electric problem
+    on its perturbed shape (with ``resolve_electric=False`` it keeps the current shape's
+    electric solution and traction) and takes the flow with the current shape's Stokes
+    operators (with ``resolve_flow=True`` with its perturbed shape's), each electric column on
+    the current shape; both include the electrostatics model's transport term."""
     c = sim.components
     sim._set_field(t)
     geometry, electric = sim.unpack(state)
@@ -54,9 +58,11 @@ def frozen_flow_jacobian(sim, t: float, state: np.ndarray,
         trial[j] += step
         if j < n_shape:
             g_j, _ = sim.unpack(trial)
-            es_j = (c.electrostatics.evaluate(g_j, sim.discretisation.operators(g_j), electric)
-                    if resolve_electric else es)
-            rate = sim._frozen_flow_rate(g_j, operators, electric, es_j)
+            own = (sim.discretisation.operators(g_j) if resolve_electric or resolve_flow
+                   else None)
+            es_j = c.electrostatics.evaluate(g_j, own, electric) if resolve_electric else es
+            rate = sim._frozen_flow_rate(g_j, own if resolve_flow else operators, electric,
+                                         es_j)
         else:
             e_j = trial[n_shape:].reshape(electric.shape)
             es_j = c.electrostatics.evaluate(geometry, operators, e_j)

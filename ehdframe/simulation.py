@@ -211,16 +211,19 @@ class Simulation:
         return np.concatenate([shape_rate, electric_rate.ravel()])
 
     def jacobian(self, t: float, state: np.ndarray) -> np.ndarray:
-        """The frozen-flow-operator Jacobian of the right-hand side
+        """The Jacobian of the right-hand side for Newton's iterations
         (:func:`ehdframe.jacobian.frozen_flow_jacobian`), its shape columns re-solving the
-        electric problem as ``numerics.jacobian_shape_electric`` says."""
+        electric problem and moving the flow's operators as ``numerics.jacobian_shape_electric``
+        and ``numerics.jacobian_shape_flow`` say."""
         from ehdframe.jacobian import frozen_flow_jacobian
 
         numerics = self.cfg.numerics
-        choice = numerics.jacobian_shape_electric
-        resolve = choice == "resolve" or (choice == "auto" and self.cfg.geometry.n
-                                          <= numerics.jacobian_resolve_max_n)
-        return frozen_flow_jacobian(self, t, state, resolve_electric=resolve)
+        small = self.cfg.geometry.n <= numerics.jacobian_resolve_max_n
+        resolve = {key: choice == "resolve" or (choice == "auto" and small)
+                   for key, choice in (("electric", numerics.jacobian_shape_electric),
+                                       ("flow", numerics.jacobian_shape_flow))}
+        return frozen_flow_jacobian(self, t, state, resolve_electric=resolve["electric"],
+                                    resolve_flow=resolve["flow"])
 
 
 def run_simulation(cfg, components, resolved: dict, outdir, quiet: bool = False,

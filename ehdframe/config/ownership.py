@@ -30,7 +30,7 @@ CHECKED_BLOCKS = ("field", "membrane", "bending", "flow", "geometry", "numerics"
 CORE_KEYS: dict[str, tuple[str, ...]] = {
     "geometry": ("initial", "aspect", "reference", "reduced_volume"),
     "numerics": ("preset", "preset_applied", "jacobian", "jacobian_shape_electric",
-                 "jacobian_resolve_max_n"),
+                 "jacobian_shape_flow", "jacobian_resolve_max_n"),
     "field": ("waveform",),  # its kind and params are checked by the waveform slot
 }
 

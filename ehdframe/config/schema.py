@@ -290,9 +290,16 @@ class NumericsConfig(Section):
         "Newton failures and Jacobians), or hold the electric solution and its traction "
         "(hold: O(N^2) per Jacobian); auto: resolve up to n = "
         "jacobian_resolve_max_n, hold above.", "auto, resolve, hold")
+    jacobian_shape_flow: Literal["auto", "resolve", "hold"] = spec(
+        "auto", "Shape columns of the frozen Jacobian: the flow with each perturbed shape's "
+        "Stokes operators (resolve: one Stokeslet assembly per column on the ring pairs the "
+        "electric re-solve shares, fewer Newton iterations and Jacobians, most at tight "
+        "tolerances), or with the current shape's (hold: the frozen-flow Jacobian); auto: "
+        "resolve up to n = jacobian_resolve_max_n, hold above.", "auto, resolve, hold")
     jacobian_resolve_max_n: int = spec(
-        48, "Largest geometry.n at which jacobian_shape_electric: auto re-solves the electric "
-        "problem in the Jacobian's shape columns.", "1 <= jacobian_resolve_max_n <= 4096",
+        48, "Largest geometry.n at which jacobian_shape_electric: auto and "
+        "jacobian_shape_flow: auto re-solve the electric problem and the flow in the "
+        "Jacobian's shape columns.", "1 <= jacobian_resolve_max_n <= 4096",
         ge=1, le=4096)
 
 

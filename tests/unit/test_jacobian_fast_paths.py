@@ -25,29 +25,35 @@ def _deformed(overrides=()):
     return sim, state
 
 
-def _plain_jacobian(sim, state):
-    """The frozen-flow-operator Jacobian written out: the scene's traction recomputed for
-    every column, the electric problem of a shape column on freshly built operators."""
+def _plain_jacobian(sim, state, electric=True, flow=True):
+    """The Jacobian written out: the scene's traction recomputed for every column; a shape
+    column on freshly built operators of its perturbed shape, for the electric problem
+    (``electric``; else the current shape's electric solution) and for the flow (``flow``;
+    else the current shape's Stokes operators, the frozen-flow Jacobian)."""
     c = sim.components
-    geometry, electric = sim.unpack(state)
+    geometry, state_electric = sim.unpack(state)
     operators = sim._operators(geometry)
-    es = c.electrostatics.evaluate(geometry, operators, electric)
+    es = c.electrostatics.evaluate(geometry, operators, state_electric)
     n_shape = sim.discretisation.shape_size
     jac = np.zeros((state.size, state.size))
-    base = sim._frozen_flow_rate(geometry, operators, electric, es)
+    base = sim._frozen_flow_rate(geometry, operators, state_electric, es)
     for j in range(state.size):
         step = 1e-7 * max(1.0, abs(state[j]))
         trial = state.copy()
         trial[j] += step
         g_j, e_j = sim.unpack(trial)
         if j >= n_shape:
-            g_j = geometry
-        es_j = c.electrostatics.evaluate(g_j, sim.discretisation.build_operators(g_j), e_j)
-        jac[:, j] = (sim._frozen_flow_rate(g_j, operators, e_j, es_j) - base) / step
+            es_j = c.electrostatics.evaluate(geometry, operators, e_j)
+            rate = sim._frozen_flow_rate(geometry, operators, e_j, es_j)
+        else:
+            own = sim.discretisation.build_operators(g_j)
+            es_j = c.electrostatics.evaluate(g_j, own, e_j) if electric else es
+            rate = sim._frozen_flow_rate(g_j, own if flow else operators, e_j, es_j)
+        jac[:, j] = (rate - base) / step
     return jac
 
 
-def test_jacobian_equals_the_plain_frozen_operator_jacobian():
+def test_jacobian_equals_the_plain_jacobian():
     sim, state = _deformed()
     jac = sim.jacobian(0.0, state)
     plain = _plain_jacobian(sim, state)
@@ -90,56 +96,48 @@ def _rhs_jacobian(sim, state):
 def test_jacobian_carries_the_transport_of_the_electric_state():
     """Sliding nodes (a vesicle) relabel the electric state as the membrane moves past them (the
     model's ``transport`` term of the right-hand side).  The Jacobian's rows of the electric
-    unknowns must carry it: against the plain difference Jacobian of the whole right-hand side
-    the rows agree to 2e-2 of their largest entry (measured 6e-3: the frozen Stokes operators'
-    share).  Without the term they are off by 0.99 of it, and an integration at rtol 1e-9 (the
-    SEM vesicle at sigma_r = 0.1, N = 16) took 2854 Jacobians and 6393 steps instead of 44 and
-    361."""
-    data = {"scene": "vesicle", "geometry": {"n": 12, "initial": "spheroid",
-                                             "reduced_volume": 0.99},
-            "field": {"model": "sem", "ca": 1.0, "sigma_r": 0.1, "c_m": 1.0},
-            "output": {"every": 1.0}}
-    cfg = validate_config(data)
-    sim = Simulation(cfg, resolve(cfg)[0])
-    # charge the membrane, move it along the nodes
-    state = solve_ivp(sim.rhs, (0.0, 10.0), sim.initial_state(), method="BDF",
-                      jac=sim.jacobian, rtol=1e-6, atol=1e-9).y[:, -1]
-    n_shape = sim.discretisation.shape_size
-    jac, plain = sim.jacobian(0.0, state), _rhs_jacobian(sim, state)
-    rows = slice(n_shape, None)
-    assert np.abs(plain[rows, :n_shape]).max() > 1.0  # the transport's shape dependence
-    assert np.abs(jac[rows] - plain[rows]).max() < 2e-2 * np.abs(plain[rows]).max()
+    unknowns must carry it.  With the shape columns' own Stokes operators (the default at this
+    N) the Jacobian is the plain difference Jacobian of the whole right-hand side; with the
+    frozen ones (jacobian_shape_flow: hold) the rows agree to 2e-2 of their largest entry
+    (measured 6e-3: the frozen operators' share).  Without the term they are off by 0.99 of it,
+    and an integration at rtol 1e-9 (the SEM vesicle at sigma_r = 0.1, N = 16) took 2854
+    Jacobians and 6393 steps instead of 44 and 361."""
+    for flow, tolerance in (("resolve", 1e-12), ("hold", 2e-2)):
+        data = {"scene": "vesicle", "geometry": {"n": 12, "initial": "spheroid",
+                                                 "reduced_volume": 0.99},
+                "field": {"model": "sem", "ca": 1.0, "sigma_r": 0.1, "c_m": 1.0},
+                "numerics": {"jacobian_shape_flow": flow}, "output": {"every": 1.0}}
+        cfg = validate_config(data)
+        sim = Simulation(cfg, resolve(cfg)[0])
+        # charge the membrane, move it along the nodes
+        state = solve_ivp(sim.rhs, (0.0, 10.0), sim.initial_state(), method="BDF",
+                          jac=sim.jacobian, rtol=1e-6, atol=1e-9).y[:, -1]
+        n_shape = sim.discretisation.shape_size
+        jac, plain = sim.jacobian(0.0, state), _rhs_jacobian(sim, state)
+        rows = slice(n_shape, None)
+        assert np.abs(plain[rows, :n_shape]).max() > 1.0  # the transport's shape dependence
+        assert np.abs(jac[rows] - plain[rows]).max() < tolerance * np.abs(plain[rows]).max()
 
 
-def _held_electric_jacobian(sim, state):
-    """The frozen-flow-operator Jacobian with the shape columns' electric solution and
-    traction held at the current shape's (written out)."""
-    c = sim.components
-    geometry, electric = sim.unpack(state)
-    operators = sim._operators(geometry)
-    es = c.electrostatics.evaluate(geometry, operators, electric)
-    n_shape = sim.discretisation.shape_size
-    base = sim._frozen_flow_rate(geometry, operators, electric, es)
-    jac = _plain_jacobian(sim, state)
-    for j in range(n_shape):
-        step = 1e-7 * max(1.0, abs(state[j]))
-        trial = state.copy()
-        trial[j] += step
-        g_j, _ = sim.unpack(trial)
-        jac[:, j] = (sim._frozen_flow_rate(g_j, operators, electric, es) - base) / step
-    return jac
-
-
-def test_jacobian_choice_of_the_shape_columns_electric_solve():
-    """auto re-solves the electric problem in the shape columns up to
-    numerics.jacobian_resolve_max_n and holds it above; hold and resolve are what they say."""
+def test_jacobian_choice_of_the_shape_columns_electric_solve_and_flow():
+    """auto re-solves the electric problem and moves the flow onto the perturbed shape in the
+    shape columns up to numerics.jacobian_resolve_max_n and holds both above; hold and resolve
+    are what they say, for each of the two."""
     sim, state = _deformed()
-    plain, held = _plain_jacobian(sim, state), _held_electric_jacobian(sim, state)
-    scale = np.abs(plain).max()
-    assert np.abs(plain - held).max() > 1e-3 * scale  # the electric shape sensitivity matters
-    for overrides, expected in ((["numerics.jacobian_shape_electric=hold"], held),
-                                (["numerics.jacobian_shape_electric=resolve"], plain),
-                                (["numerics.jacobian_resolve_max_n=15"], held),
-                                (["numerics.jacobian_resolve_max_n=16"], plain)):
+    variants = {(e, f): _plain_jacobian(sim, state, e, f) for e in (True, False)
+                for f in (True, False)}
+    scale = np.abs(variants[True, True]).max()
+    # each part's shape sensitivity matters
+    assert np.abs(variants[True, True] - variants[False, True]).max() > 1e-3 * scale
+    assert np.abs(variants[True, True] - variants[True, False]).max() > 1e-3 * scale
+    for overrides, expected in (
+            (["numerics.jacobian_shape_electric=hold"], (False, True)),
+            (["numerics.jacobian_shape_electric=resolve"], (True, True)),
+            (["numerics.jacobian_shape_flow=hold"], (True, False)),
+            (["numerics.jacobian_resolve_max_n=15"], (False, False)),
+            (["numerics.jacobian_resolve_max_n=15", "numerics.jacobian_shape_flow=resolve"],
+             (False, True)),
+            (["numerics.jacobian_resolve_max_n=16"], (True, True))):
         sim_o, state_o = _deformed(overrides)
-        assert np.abs(sim_o.jacobian(0.0, state_o) - expected).max() <= 1e-12 * scale, overrides
+        error = np.abs(sim_o.jacobian(0.0, state_o) - variants[expected]).max()
+        assert error <= 1e-12 * scale, overrides
