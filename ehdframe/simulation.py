@@ -219,11 +219,23 @@ class Simulation:
 
         numerics = self.cfg.numerics
         small = self.cfg.geometry.n <= numerics.jacobian_resolve_max_n
-        resolve = {key: choice == "resolve" or (choice == "auto" and small)
-                   for key, choice in (("electric", numerics.jacobian_shape_electric),
-                                       ("flow", numerics.jacobian_shape_flow))}
-        return frozen_flow_jacobian(self, t, state, resolve_electric=resolve["electric"],
-                                    resolve_flow=resolve["flow"])
+        electric, flow = numerics.jacobian_shape_electric, numerics.jacobian_shape_flow
+        return frozen_flow_jacobian(
+            self, t, state,
+            resolve_electric=electric == "resolve" or (electric == "auto" and small),
+            resolve_flow=flow == "resolve" or (flow == "auto" and small
+                                               and self._plain_single_layer_flow))
+
+    @property
+    def _plain_single_layer_flow(self) -> bool:
+        """Whether the flow on a new shape costs only its Stokeslet assembly: viscosity ratio 1
+        and a scene without a constraint (a vesicle's tension system, or the double layer,
+        costs more per Jacobian column than the Newton iterations it saves)."""
+        from ehdframe.interfaces import Scene
+
+        scene = type(self.components.scene)
+        return (self.cfg.fluid.viscosity_ratio == 1.0
+                and scene.interface_velocity is Scene.interface_velocity)
 
 
 def run_simulation(cfg, components, resolved: dict, outdir, quiet: bool = False,

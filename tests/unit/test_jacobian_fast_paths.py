@@ -141,3 +141,17 @@ def test_jacobian_choice_of_the_shape_columns_electric_solve_and_flow():
         sim_o, state_o = _deformed(overrides)
         error = np.abs(sim_o.jacobian(0.0, state_o) - variants[expected]).max()
         assert error <= 1e-12 * scale, overrides
+
+
+def test_jacobian_auto_holds_the_flow_where_a_new_shape_costs_a_solve():
+    """At viscosity ratio != 1 (the double layer's system on every perturbed shape) auto keeps
+    the current shape's Stokes operators in the shape columns; resolve still moves them."""
+    for overrides, flow in ((["fluid.viscosity_ratio=2.0"], False),
+                            (["fluid.viscosity_ratio=2.0", "numerics.jacobian_shape_flow=resolve"],
+                             True)):
+        sim, state = _deformed(overrides)
+        expected = _plain_jacobian(sim, state, electric=True, flow=flow)
+        other = _plain_jacobian(sim, state, electric=True, flow=not flow)
+        scale = np.abs(expected).max()
+        assert np.abs(expected - other).max() > 1e-3 * scale
+        assert np.abs(sim.jacobian(0.0, state) - expected).max() <= 1e-12 * scale, overrides
