@@ -1,4 +1,5 @@
-"""The Jacobian that the implicit integrators use for their Newton iterations (numerics.jacobian: frozen).
+"""The Jacobian that the implicit integrators use for their Newton iterations
+(``numerics.jacobian: frozen``).
 
 Columns by finite differences.  An electric column keeps the shape, so the current shape's
 Stokes operators and electric factorisation serve it exactly.  A shape column re-solves the
@@ -13,7 +14,9 @@ from the Newton iterations; at tight tolerances (rtol 1e-9) that error made Newt
 integrator refresh the Jacobian ~3x as often.  The re-solves cost one assembly per shape column,
 O(N^3) per Jacobian, so above ``numerics.jacobian_resolve_max_n`` Simulation.jacobian holds the
 current shape's electric solution and Stokes operators instead (``resolve_electric=False``,
-``resolve_flow=False``: the frozen-flow Jacobian, O(N^2) traction evaluations).  The rows of
+``resolve_flow=False``: the frozen-flow Jacobian, O(N^2) traction evaluations); it holds the
+Stokes operators also where the flow on a new shape needs a solve (a vesicle's tension
+system, the double layer at viscosity ratio != 1).  The rows of
 the electric unknowns carry the electrostatics model's transport term (the membrane's motion
 relative to the nodes).  Implicit integrators use the Jacobian only to converge their Newton
 iterations; the accuracy of the solution does not depend on it.

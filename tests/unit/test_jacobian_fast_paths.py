@@ -96,10 +96,10 @@ def _rhs_jacobian(sim, state):
 def test_jacobian_carries_the_transport_of_the_electric_state():
     """Sliding nodes (a vesicle) relabel the electric state as the membrane moves past them (the
     model's ``transport`` term of the right-hand side).  The Jacobian's rows of the electric
-    unknowns must carry it.  With the shape columns' own Stokes operators (the default at this
-    N) the Jacobian is the plain difference Jacobian of the whole right-hand side; with the
-    frozen ones (jacobian_shape_flow: hold) the rows agree to 2e-2 of their largest entry
-    (measured 6e-3: the frozen operators' share).  Without the term they are off by 0.99 of it,
+    unknowns must carry it.  With the shape columns' own Stokes operators
+    (jacobian_shape_flow: resolve) the Jacobian is the plain difference Jacobian of the whole
+    right-hand side; with the frozen ones (hold, what auto takes for a vesicle) the rows agree
+    to 2e-2 of their largest entry (measured 6e-3: the frozen operators' share).  Without the term they are off by 0.99 of it,
     and an integration at rtol 1e-9 (the SEM vesicle at sigma_r = 0.1, N = 16) took 2854
     Jacobians and 6393 steps instead of 44 and 361."""
     for flow, tolerance in (("resolve", 1e-12), ("hold", 2e-2)):
