@@ -208,6 +208,11 @@ class FlowSolver(Plugin):
             cache.pop(next(iter(cache)))
         return entry[2]
 
+    def forget(self, geometry: Geometry, operators: SurfaceOperators) -> None:
+        """Drop the prepared solver of (geometry, operators) from :meth:`prepared`'s cache: a
+        shape used once (a Jacobian column's) would otherwise keep its operators alive."""
+        self.__dict__.get("_prepared_flows", {}).pop((id(geometry), id(operators)), None)
+
     def velocity(self, geometry: Geometry, operators: SurfaceOperators,
                  f_n: np.ndarray, f_t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Interfacial velocity (u_y, u_r) driven by (f_n, f_t): the prepared solver's."""

@@ -66,6 +66,8 @@ def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: boo
             es_j = c.electrostatics.evaluate(g_j, own, electric) if resolve_electric else es
             rate = sim._frozen_flow_rate(g_j, own if resolve_flow else operators, electric,
                                          es_j)
+            if resolve_flow:
+                c.flow.forget(g_j, own)
         else:
             e_j = trial[n_shape:].reshape(electric.shape)
             es_j = c.electrostatics.evaluate(geometry, operators, e_j)

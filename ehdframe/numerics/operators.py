@@ -54,10 +54,11 @@ def _taylor_difference(geometry: Geometry, field: np.ndarray, parity: str,
 
 
 #: the near pairs' whole Taylor sum is kept as one (pairs x N+1) matrix while it holds at most
-#: this many numbers, 8 MB per parity (one matrix-vector product per field instead of
-#: TAYLOR_ORDER; 1e5 numbers at N = 32, 7e5 at N = 64); above it the derivative stack is
-#: applied per field (the matrix would be 0.2 GB at N = 256)
-TAYLOR_MATRIX_MAX = 1 << 20
+#: this many numbers, 2 MB per parity (one matrix-vector product per field instead of
+#: TAYLOR_ORDER, which matters where a right-hand side is cheap; 1e5 numbers at N = 32, 7e5 at
+#: N = 64); above it the derivative stack is applied per field (the matrix would be 0.2 GB at
+#: N = 256)
+TAYLOR_MATRIX_MAX = 1 << 18
 
 
 def _taylor_rows(quadrature: TargetQuadrature, spectral, parity: str):
@@ -80,7 +81,9 @@ def _taylor_rows(quadrature: TargetQuadrature, spectral, parity: str):
             powers[:, k - 1], stack[k - 1] = term, deriv
         matrix = None
         if offsets.size * (spectral.n + 1) <= TAYLOR_MATRIX_MAX:
-            matrix = np.einsum("pk,kpj->pj", powers, stack[:, targets, :])
+            matrix = np.zeros((offsets.size, spectral.n + 1))
+            for k in range(TAYLOR_ORDER):  # term by term: no (order x pairs x N+1) temporary
+                matrix += powers[:, k:k + 1] * stack[k][targets]
         cache[parity] = (targets, points, powers, stack, matrix)
     return cache[parity]
 

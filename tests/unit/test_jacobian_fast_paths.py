@@ -55,7 +55,11 @@ def _plain_jacobian(sim, state, electric=True, flow=True):
 
 def test_jacobian_equals_the_plain_jacobian():
     sim, state = _deformed()
+    before = set(sim.components.flow.__dict__.get("_prepared_flows", {}))
     jac = sim.jacobian(0.0, state)
+    # of the shapes' prepared flows only the current shape's is kept (a shape column's would
+    # hold its operators alive)
+    assert len(set(sim.components.flow.__dict__["_prepared_flows"]) - before) <= 1
     plain = _plain_jacobian(sim, state)
     assert np.abs(plain).max() > 1.0
     assert np.abs(jac - plain).max() <= 1e-12 * np.abs(plain).max()
