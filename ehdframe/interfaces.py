@@ -208,6 +208,14 @@ class FlowSolver(Plugin):
             cache.pop(next(iter(cache)))
         return entry[2]
 
+    @property
+    def prepares_by_assembly(self) -> bool:
+        """Whether :meth:`prepare` on a new shape only assembles operators from the ring pairs
+        the shape's electric operators share (no system to factorise): the Jacobian then gives
+        its shape columns their own flow (``numerics.jacobian_shape_flow: auto``).  Default
+        False, the frozen flow."""
+        return False
+
     def forget(self, geometry: Geometry, operators: SurfaceOperators) -> None:
         """Drop the prepared solver of (geometry, operators) from :meth:`prepared`'s cache: a
         shape used once (a Jacobian column's) would otherwise keep its operators alive."""
@@ -405,6 +413,12 @@ class Scene(Plugin):
         (vesicles: an inextensible membrane's tension) override this."""
         u_y, u_r = flow.velocity(geometry, operators, f_n, f_t)
         return u_y, u_r, {}
+
+    @property
+    def has_constraint(self) -> bool:
+        """Whether the scene solves for a constraint in :meth:`interface_velocity` (a vesicle's
+        tension), i.e. overrides the plain flow solve."""
+        return type(self).interface_velocity is not Scene.interface_velocity
 
     def constraint_traction(self, geometry: Geometry, operators: SurfaceOperators,
                             flow: FlowSolver, f_n: np.ndarray,

@@ -16,10 +16,10 @@ O(N^3) per Jacobian, so above ``numerics.jacobian_resolve_max_n`` Simulation.jac
 current shape's electric solution and Stokes operators instead (``resolve_electric=False``,
 ``resolve_flow=False``: the frozen-flow Jacobian, O(N^2) traction evaluations); it holds the
 Stokes operators also where the flow on a new shape needs a solve (a vesicle's tension
-system, the double layer at viscosity ratio != 1).  The rows of
-the electric unknowns carry the electrostatics model's transport term (the membrane's motion
-relative to the nodes).  Implicit integrators use the Jacobian only to converge their Newton
-iterations; the accuracy of the solution does not depend on it.
+system, the double layer at viscosity ratio != 1).  The rows of the electric unknowns carry
+the electrostatics model's transport term (the membrane's motion relative to the nodes).
+Implicit integrators use the Jacobian only to converge their Newton iterations; the accuracy
+of the solution does not depend on it.
 """
 
 from __future__ import annotations

@@ -217,25 +217,16 @@ class Simulation:
         and ``numerics.jacobian_shape_flow`` say."""
         from ehdframe.jacobian import frozen_flow_jacobian
 
-        numerics = self.cfg.numerics
+        numerics, c = self.cfg.numerics, self.components
         small = self.cfg.geometry.n <= numerics.jacobian_resolve_max_n
         electric, flow = numerics.jacobian_shape_electric, numerics.jacobian_shape_flow
+        # a new shape's flow pays off only where it is an assembly (a vesicle's tension system,
+        # or the double layer, costs more per column than the Newton iterations it saves)
+        cheap_flow = c.flow.prepares_by_assembly and not c.scene.has_constraint
         return frozen_flow_jacobian(
             self, t, state,
             resolve_electric=electric == "resolve" or (electric == "auto" and small),
-            resolve_flow=flow == "resolve" or (flow == "auto" and small
-                                               and self._plain_single_layer_flow))
-
-    @property
-    def _plain_single_layer_flow(self) -> bool:
-        """Whether the flow on a new shape costs only its Stokeslet assembly: viscosity ratio 1
-        and a scene without a constraint (a vesicle's tension system, or the double layer,
-        costs more per Jacobian column than the Newton iterations it saves)."""
-        from ehdframe.interfaces import Scene
-
-        scene = type(self.components.scene)
-        return (self.cfg.fluid.viscosity_ratio == 1.0
-                and scene.interface_velocity is Scene.interface_velocity)
+            resolve_flow=flow == "resolve" or (flow == "auto" and small and cheap_flow))
 
 
 def run_simulation(cfg, components, resolved: dict, outdir, quiet: bool = False,

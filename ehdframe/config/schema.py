@@ -295,9 +295,10 @@ class NumericsConfig(Section):
         "Stokes operators (resolve: one Stokeslet assembly per column on the ring pairs the "
         "electric re-solve shares, fewer Newton iterations and Jacobians, most at tight "
         "tolerances), or with the current shape's (hold: the frozen-flow Jacobian); auto: "
-        "resolve up to n = jacobian_resolve_max_n when the viscosity ratio is 1 and the scene "
-        "has no constraint (a vesicle's tension system or the double layer costs more per "
-        "column than the Newton iterations it saves), hold otherwise.", "auto, resolve, hold")
+        "resolve up to n = jacobian_resolve_max_n when the flow solver prepares a new shape by "
+        "assembly alone (the Stokes solver at viscosity ratio 1) and the scene has no "
+        "constraint (a vesicle's tension system or the double layer costs more per column "
+        "than the Newton iterations it saves), hold otherwise.", "auto, resolve, hold")
     jacobian_resolve_max_n: int = spec(
         48, "Largest geometry.n at which jacobian_shape_electric: auto and "
         "jacobian_shape_flow: auto re-solve the electric problem and the flow in the "

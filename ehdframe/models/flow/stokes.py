@@ -113,6 +113,11 @@ class StokesFlow(FlowSolver):
     description = "Boundary-integral Stokes flow; double layer only when viscosity_ratio != 1."
     Params = StokesParams
 
+    @property
+    def prepares_by_assembly(self) -> bool:
+        """Viscosity ratio 1: the single layer only (else the double layer's system)."""
+        return self.params.viscosity_ratio == 1.0
+
     def prepare(self, geometry, operators) -> PreparedStokes:
         return PreparedStokes(self.params, geometry, operators, self.imposed)
 
