@@ -159,3 +159,19 @@ def test_jacobian_auto_holds_the_flow_where_a_new_shape_costs_a_solve():
         scale = np.abs(expected).max()
         assert np.abs(expected - other).max() > 1e-3 * scale
         assert np.abs(sim.jacobian(0.0, state) - expected).max() <= 1e-12 * scale, overrides
+
+
+def test_jacobian_auto_holds_the_flow_of_a_constrained_scene():
+    """A vesicle's flow on a new shape is a tension solve: auto keeps the current shape's
+    Stokes operators in the shape columns (equal to hold, different from resolve)."""
+    jacobians = {}
+    for flow in ("auto", "hold", "resolve"):
+        cfg = validate_config({"scene": "vesicle", "geometry": {"n": 12, "initial": "spheroid",
+                                                                "reduced_volume": 0.95},
+                               "numerics": {"jacobian_shape_flow": flow},
+                               "output": {"every": 1.0}})
+        sim = Simulation(cfg, resolve(cfg)[0])
+        jacobians[flow] = sim.jacobian(0.0, sim.initial_state())
+    scale = np.abs(jacobians["hold"]).max()
+    assert np.abs(jacobians["auto"] - jacobians["hold"]).max() <= 1e-12 * scale
+    assert np.abs(jacobians["resolve"] - jacobians["hold"]).max() > 1e-3 * scale
