@@ -6,7 +6,8 @@ Usage: python benchmarks/time_vs_error.py [--t-end 3000] [--cases NAME ...] [--c
 The canonical capsule (configs/paper/canonical_skalak_sr0.1.yaml) runs to t_end with
 * the paper method: the ``paper`` preset (paper discretisation, explicit Euler) at N = 60 and
   its step, and at other N and dt;
-* the default method: spectral meridian, BDF, several N and tolerances;
+* the default method: spectral meridian, BDF (and Radau, ``radau_*``), several N and
+  tolerances;
 * the reference: the ``reference`` preset (N = 64, BDF rtol 1e-9, atol 1e-10).
 Each case runs in its own process (one at a time: ``--cases`` picks some) and writes
 benchmarks/results/time_vs_error_runs/NAME.json: status, steps, wall and CPU time, and DD at
@@ -96,6 +97,15 @@ CASES = {
                                          "dynamics.atol=1e-10"]),
     "default_n48_rtol1e-8": ("default", ["geometry.n=48", "dynamics.rtol=1e-8",
                                          "dynamics.atol=1e-9"]),
+    # the default preset with Radau (its Jacobian kept across steps until Newton fails)
+    "radau_n12_rtol1e-3": ("default", ["geometry.n=12", "dynamics.method=Radau",
+                                       "dynamics.rtol=1e-3", "dynamics.atol=1e-4"]),
+    "radau_n18_rtol1e-4": ("default", ["geometry.n=18", "dynamics.method=Radau",
+                                       "dynamics.rtol=1e-4", "dynamics.atol=1e-5"]),
+    "radau_n18_rtol3e-5": ("default", ["geometry.n=18", "dynamics.method=Radau",
+                                       "dynamics.rtol=3e-5", "dynamics.atol=3e-6"]),
+    "radau_n24_rtol1e-6": ("default", ["geometry.n=24", "dynamics.method=Radau"]),
+    "radau_n32_rtol1e-6": ("default", ["geometry.n=32", "dynamics.method=Radau"]),
 }
 
 
@@ -198,6 +208,8 @@ def render_table(result: dict, steps: dict | None = None, stab: dict | None = No
              "| CPU per step (ms) | error |", "|---|---|---|---|---|---|---|---|---|---|"]
     for row in sorted(result["runs"], key=lambda r: (r["method"], r["error"])):
         knob = f"dt {row['dt']:g}" if row["method"] == "paper" else f"rtol {row['rtol']:g}"
+        if "dynamics.method=Radau" in row["overrides"]:
+            knob = "Radau, " + knob
         lines.append(f"| {row['method']} | {row['name']} | {row['n']} | {knob} | "
                      f"{row['status']} ({row['t_final']:g}) | {row['steps']} | "
                      f"{row['wall_s']:.1f} | {row['cpu_s']:.1f} | "

@@ -29,7 +29,8 @@ CHECKED_BLOCKS = ("field", "membrane", "bending", "flow", "geometry", "numerics"
 #: block -> keys read by the core whatever the selected plugins (the discretisation knobs)
 CORE_KEYS: dict[str, tuple[str, ...]] = {
     "geometry": ("initial", "aspect", "reference", "reduced_volume"),
-    "numerics": ("preset", "preset_applied", "jacobian", "jacobian_shape_electric",
+    "numerics": ("preset", "preset_applied", "jacobian", "jacobian_refresh",
+                 "jacobian_shape_electric",
                  "jacobian_shape_flow", "jacobian_resolve_max_n"),
     "field": ("waveform",),  # its kind and params are checked by the waveform slot
 }

@@ -284,6 +284,13 @@ class NumericsConfig(Section):
         "electric problem re-solved on each perturbed shape (cheap, approximate) or full "
         "finite differences of the right-hand side (one evaluation per unknown).",
         "frozen, finite_difference")
+    jacobian_refresh: Literal["newton_failure", "slow_convergence"] = spec(
+        "newton_failure", "When dynamics.method: Radau recomputes the frozen Jacobian: only "
+        "when Newton fails to converge (newton_failure: the Jacobian is kept across steps, "
+        "scipy BDF's policy; a Jacobian costs about 2N right-hand sides), or also after every "
+        "step whose Newton iteration converged slowly (slow_convergence: scipy Radau's own "
+        "policy, more than 2 iterations at a rate above 1e-3).  BDF and LSODA keep their own "
+        "policies.", "newton_failure, slow_convergence")
     jacobian_shape_electric: Literal["auto", "resolve", "hold"] = spec(
         "auto", "Shape columns of the frozen Jacobian: re-solve the electric problem on each "
         "perturbed shape (resolve: one Laplace assembly per column, O(N^3) per Jacobian, fewer "

@@ -1,8 +1,9 @@
 """The time integrator of a run and its output times.
 
-``make_solver`` builds scipy.integrate's RK23/RK45/DOP853/BDF/Radau/LSODA or
-:class:`ExplicitEuler` from ``dynamics``; ``output_times`` lists the snapshot times, refusing
-before the run a config that asks for more than :data:`MAX_OUTPUTS` of them.
+``make_solver`` builds scipy.integrate's RK23/RK45/DOP853/BDF/Radau/LSODA,
+:class:`KeptJacobianRadau` or :class:`ExplicitEuler` from ``dynamics``; ``output_times`` lists
+the snapshot times, refusing before the run a config that asks for more than
+:data:`MAX_OUTPUTS` of them.
 """
 
 from __future__ import annotations
@@ -58,6 +59,39 @@ class ExplicitEuler:
         return lambda t: y0 + (t - t0) / max(t1 - t0, 1e-300) * (y1 - y0)
 
 
+class KeptJacobianRadau(integrate.Radau):
+    """scipy's Radau IIA (order 5) with the Jacobian kept across steps until Newton fails.
+
+    scipy's Radau also recomputes the Jacobian after every accepted step whose simplified
+    Newton iteration took more than two iterations at a contraction rate above 1e-3 (the
+    policy of Hairer & Wanner's RADAU5 with its default theta = 0.001, meant for cheap
+    Jacobians).  Here a Jacobian costs about 2N right-hand sides, so such a request is served
+    with the Jacobian already held, marked not current: a later Newton failure then asks for a
+    fresh one at the step's start before the step is shortened (the policy of scipy's BDF).
+    Hairer & Wanner, "Solving Ordinary Differential Equations II", 2nd ed., IV.8.
+    """
+
+    def __init__(self, fun, t0, y0, t_bound, jac, **options):
+        self._fresh_jacobian, self._last_jacobian, self._served_kept = jac, None, False
+        super().__init__(fun, t0, y0, t_bound, jac=self._jacobian, **options)
+
+    def _jacobian(self, t, y):
+        """A fresh Jacobian at the current step's start (a Newton failure, or the first), the
+        held one for scipy's request after an accepted step (t is then the new step's)."""
+        held = self._last_jacobian if self._last_jacobian is not None else getattr(self, "J", None)
+        if t != self.t and held is not None:
+            self._served_kept = True
+            return held
+        self._last_jacobian = np.asarray(self._fresh_jacobian(t, y), dtype=float)
+        return self._last_jacobian
+
+    def _step_impl(self):
+        result = super()._step_impl()
+        if self._served_kept:  # scipy took the held Jacobian for a current one
+            self.current_jac, self._served_kept = False, False
+        return result
+
+
 def segment_end(t0: float, t_end: float, waveform=None) -> float:
     """End of the integration segment starting at t0: the waveform's first edge after t0
     (no step crosses an edge of the field), else t_end."""
@@ -79,9 +113,12 @@ def make_solver(cfg, t_h: float, rhs, jacobian, state, t0: float = 0.0, waveform
         solver.t, solver._prev = t0, (t0, solver.y)
         return solver
     method = getattr(integrate, dyn.method)
+    frozen_jac = cfg.numerics.jacobian == "frozen"
+    if (dyn.method == "Radau" and frozen_jac
+            and cfg.numerics.jacobian_refresh == "newton_failure"):
+        method = KeptJacobianRadau
     first = min(1e-2 * t_h, cfg.output.every, t_bound - t0, *limits)
     implicit = dyn.method in ("BDF", "Radau", "LSODA")
-    frozen_jac = cfg.numerics.jacobian == "frozen"
     extra = {"jac": jacobian} if implicit and frozen_jac else {}
     return method(rhs, t0, state, t_bound, rtol=dyn.rtol, atol=dyn.atol,
                   max_step=min(limits, default=np.inf), first_step=first, **extra)
