@@ -162,7 +162,8 @@ def table_section(data: dict) -> list[str]:
     if not names:
         return []
     lines = ["### The default-method points of the run-time-against-error table, both codes", "",
-             "The `default_*` cases of `benchmarks/time_vs_error.py` (canonical case, t = 0..3000), "
+             "The `default_*` cases of `benchmarks/time_vs_error.py` (canonical case, t = 0..3000; "
+             "`radau_*`: the default preset with Radau), "
              "each code in its own process, the cases interleaved; error as that table measures "
              f"it ({data['table']['error']}, reference `{data['table']['reference']}`).  "
              "Speed-up at equal error, per point of the baseline: the CPU time of the baseline's "

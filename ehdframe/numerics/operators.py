@@ -153,17 +153,24 @@ class BoundaryOperators(SingleAndDoubleLayers):
     def _quad_geometry(self):
         g, q = self.geometry, self.quadrature
         shape = q.interp_even.shape[:2]
-        y, r_a = (q.interp_even.reshape(-1, g.n + 1) @ np.stack([g.y, g.r_a], 1)).T
-        r, y_a = (q.interp_odd.reshape(-1, g.n + 1) @ np.stack([g.r, g.y_a], 1)).T
+        even_t, odd_t = q.interp_flat_t("even"), q.interp_flat_t("odd")
+        if even_t is not None and odd_t is not None:
+            y, r_a = np.stack([g.y, g.r_a]) @ even_t
+            r, y_a = np.stack([g.r, g.y_a]) @ odd_t
+        else:
+            y, r_a = (q.interp_even.reshape(-1, g.n + 1) @ np.stack([g.y, g.r_a], 1)).T
+            r, y_a = (q.interp_odd.reshape(-1, g.n + 1) @ np.stack([g.r, g.y_a], 1)).T
         y, r, y_a, r_a = (a.reshape(shape) for a in (y, r, y_a, r_a))
-        metric = np.hypot(y_a, r_a)
+        metric = np.sqrt(y_a * y_a + r_a * r_a)  # O(1) values: no need for hypot's scaling
         return y, r, r_a / metric, -y_a / metric, q.weights * metric
 
     @cached_property
     def pairs(self) -> RingPairs:
         g, q = self.geometry, self.quadrature
         y, r, *_ = self._quad_geometry
-        y0, r0 = np.broadcast_to(g.y[:, None], y.shape), np.broadcast_to(g.r[:, None], y.shape)
+        # contiguous copies, not broadcast views: the kernels' near/far masks gather from them
+        y0, r0 = np.empty_like(y), np.empty_like(y)
+        y0[...], r0[...] = g.y[:, None], g.r[:, None]
         yh, dr = y - y0, r - r0
         rows = _taylor_rows(q, g.spectral, "even")
         yh[rows[0], rows[1]] = taylor_differences(rows, g.y)

@@ -35,6 +35,10 @@ def tanh_sinh(levels: int, u_max: float = 3.2) -> tuple[np.ndarray, np.ndarray, 
     return x, w, one_minus
 
 
+#: largest interpolation tensor (numbers) also kept transposed (interp_flat_t): 4 MB, N <= 40
+FLAT_TRANSPOSED_MAX = 1 << 19
+
+
 class _Interpolating:
     """Interpolation matrices from nodal values to the points (built once per N)."""
 
@@ -53,6 +57,18 @@ class _Interpolating:
     @cached_property
     def interp_odd(self) -> np.ndarray:
         return self.spectral.interpolation(self.points, "odd")
+
+    def interp_flat_t(self, parity: str) -> np.ndarray | None:
+        """The interpolation of ``parity`` as one C-ordered (N+1, (N+1) Q) matrix,
+        ``interp.reshape(-1, N+1).T``: fields @ it is a third of the time of interp @ fields
+        (the product's long side is contiguous).  Cached while it holds at most
+        FLAT_TRANSPOSED_MAX numbers (it doubles the tensor's memory); None above."""
+        cache = self.__dict__.setdefault("_interp_flat_t", {})
+        if parity not in cache:
+            interp = self.interp_even if parity == "even" else self.interp_odd
+            cache[parity] = (np.ascontiguousarray(interp.reshape(-1, interp.shape[2]).T)
+                             if interp.size <= FLAT_TRANSPOSED_MAX else None)
+        return cache[parity]
 
 
 @dataclass

@@ -108,11 +108,12 @@ class RingPairs:
             self.yh = self.y - self.y0
         if self.dr is None:
             self.dr = self.r - self.r0
-        rr = self.r * self.r0
-        self.s = self.yh**2 + self.r**2 + self.r0**2
-        self.p2 = self.s + 2.0 * rr
-        self.d2 = self.yh**2 + self.dr**2
-        self.b = 2.0 * rr / self.s
+        two_rr = 2.0 * self.r * self.r0
+        yh2 = self.yh * self.yh
+        self.s = yh2 + self.r * self.r + self.r0 * self.r0
+        self.p2 = self.s + two_rr
+        self.d2 = yh2 + self.dr * self.dr
+        self.b = two_rr / self.s
         self.near_axis = self.b < SERIES_SWITCH
         far = ~self.near_axis
         self._far = far
@@ -168,8 +169,8 @@ class RingPairs:
         """Int_0^2pi r dphi n . grad_x (1/(4 pi |x - x0|)), n outward at the ring point:
         -(r/4pi) [(n_y yh + n_r r) I_30 - n_r r0 I_31]
         = -(1/(2 pi P)) [n_r K + (2 r n_y yh + n_r (r^2 - r0^2 - yh^2)) E / d^2]."""
-        n_y = np.broadcast_to(n_y, self.s.shape)
-        n_r = np.broadcast_to(n_r, self.s.shape)
+        if np.shape(n_y) != self.s.shape:
+            n_y, n_r = np.broadcast_to(n_y, self.s.shape), np.broadcast_to(n_r, self.s.shape)
         yh, r, r0, p, d2, K, E = self._far_parts()
         f = self._far
         ny, nr, dr = n_y[f], n_r[f], self.dr[f]
@@ -189,10 +190,14 @@ class RingPairs:
         yh, r, r0, p, d2, K, E = self._far_parts()
         dr = self.dr[self._far]
         e_d2 = E / d2
-        f_yy = 4 * r * (K + yh**2 * e_d2) / p
-        f_yr = 2 * yh * (K - (yh**2 - dr * (r0 + r)) * e_d2) / p
-        f_ry = 2 * r * yh * (-K + (yh**2 + dr * (r + r0)) * e_d2) / (r0 * p)
-        f_rr = 2 * ((2 * yh**2 + r**2 + r0**2) * K - (p**2 + yh**2 * (yh**2 + r**2 + r0**2) / d2) * E) / (r0 * p)
+        yh2, dr_sum = yh * yh, dr * (r + r0)
+        two_over_p = 2.0 / p
+        two_over_r0p = two_over_p / r0
+        f_yy = 2 * r * (K + yh2 * e_d2) * two_over_p
+        f_yr = yh * (K - (yh2 - dr_sum) * e_d2) * two_over_p
+        f_ry = r * yh * ((yh2 + dr_sum) * e_d2 - K) * two_over_r0p
+        s_far = yh2 + r * r + r0 * r0  # = s
+        f_rr = ((yh2 + s_far) * K - (p * p + yh2 * s_far / d2) * E) * two_over_r0p
         yh, r, r0 = self._near_parts()
         i10, i11 = self.series(1, 0), self.series(1, 1)
         i30, i31, i32 = self.series(3, 0), self.series(3, 1), self.series(3, 2)
