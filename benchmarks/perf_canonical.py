@@ -3,6 +3,7 @@ for one or two checkouts measured in the same run; writes benchmarks/results/per
 
     python benchmarks/perf_canonical.py [--baseline ROOT] [--reuse-reference]
                                         [--groups canonical,window,table,neo_hookean]
+                                        [--repeat K]
 
 Three groups of cases:
 * ``canonical``, to t = 3000.  Error: max over the snapshot times (every 25) of |DD - DD_ref|,
@@ -25,8 +26,8 @@ Three groups of cases:
   docs/stability.md); its "error" is the largest snapshot difference in DD from the baseline
   checkout's run of the same case (the two codes agree to it).
 Wall and CPU time are those of ``run_simulation`` in a fresh subprocess (imports excluded),
-one run per case, the cases of both checkouts interleaved so that the machine's load hits both
-alike.
+``--repeat`` runs per case (default 1; the run of least CPU time is kept), the runs of both
+checkouts interleaved so that the machine's load hits both alike.
 """
 
 from __future__ import annotations
@@ -170,6 +171,9 @@ def main(argv=None) -> int:
     parser.add_argument("--groups", default="canonical,window,table,neo_hookean")
     parser.add_argument("--out", type=Path,
                         default=HERE / "benchmarks/results/perf_canonical.json")
+    parser.add_argument("--repeat", type=int, default=1,
+                        help="runs per case and checkout, interleaved; the one of least CPU "
+                             "time is kept (its list of CPU times in cpu_s_runs)")
     parser.add_argument("--worker", type=Path, help=argparse.SUPPRESS)
     args, rest = parser.parse_known_args(argv)
     if args.worker:
@@ -191,10 +195,16 @@ def main(argv=None) -> int:
 
     def run_all(group, names, cases, extra, measure_error):
         for name in names:
-            for key, root in roots.items():
-                run = measure(root, cases[name] + extra)
-                run["overrides"], run["group"] = cases[name] + extra, group
-                result[key][name] = run
+            for _ in range(args.repeat):
+                for key, root in roots.items():
+                    run = measure(root, cases[name] + extra)
+                    run["overrides"], run["group"] = cases[name] + extra, group
+                    kept = result[key].get(name) if _ else None
+                    run["cpu_s_runs"] = (kept["cpu_s_runs"] if kept else []) + [run["cpu_s"]]
+                    if kept is None or run["cpu_s"] < kept["cpu_s"]:
+                        result[key][name] = run
+                    else:
+                        kept["cpu_s_runs"] = run["cpu_s_runs"]
             for key in roots:
                 run = result[key][name]
                 run["error"] = measure_error(run, name)

@@ -222,12 +222,16 @@ def targets_section(rhs, vesicle, memory, canonical, table=None) -> list[str]:
                      f"{max(ratios):.2f}")
     if table and "baseline" in table and _runs(table, "table"):
         speedups = equal_error_speedups(table)
-        values = [v for v in speedups.values() if v is not None]
-        if values:
-            lines.append("- the points of the baseline's t = 0..3000 run-time-against-error table "
-                         "(default method), CPU speed-up of the cheapest run of this code at least "
-                         f"as accurate, target >= 2 at every point: {min(values):.2f} to "
-                         f"{max(values):.2f} ({len(values)} of {len(speedups)} points matched)")
+        for prefix, what in (("default_", "default method, BDF"), ("radau_", "Radau")):
+            points = {k: v for k, v in speedups.items() if k.startswith(prefix)}
+            values = [v for v in points.values() if v is not None]
+            if values:
+                lines.append(
+                    "- the points of the baseline's t = 0..3000 run-time-against-error table "
+                    f"({what}), CPU speed-up of the cheapest run of this code at least as "
+                    f"accurate, target >= 2 at every point: {min(values):.2f} to "
+                    f"{max(values):.2f} ({sum(v >= 2 for v in values)} of {len(points)} points "
+                    f"at 2 or above, {len(values)} matched)")
     return lines
 
 
