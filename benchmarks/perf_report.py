@@ -157,6 +157,14 @@ def equal_error_speedups(data: dict) -> dict[str, float | None]:
     return out
 
 
+def _repeats(data: dict, names: list[str]) -> str:
+    """'one run per case and code' or 'K runs per case and code, the least CPU time kept'."""
+    counts = {len(data["this"][n].get("cpu_s_runs", [0])) for n in names}
+    k = min(counts)
+    return ("one run per case and code" if k == 1 else
+            f"{k} runs per case and code (interleaved), the one of least CPU time kept")
+
+
 def table_section(data: dict) -> list[str]:
     names = _runs(data, "table")
     if not names:
@@ -164,7 +172,8 @@ def table_section(data: dict) -> list[str]:
     lines = ["### The default-method points of the run-time-against-error table, both codes", "",
              "The `default_*` cases of `benchmarks/time_vs_error.py` (canonical case, t = 0..3000; "
              "`radau_*`: the default preset with Radau), "
-             "each code in its own process, the cases interleaved; error as that table measures "
+             f"each code in its own process, {_repeats(data, names)}, the cases interleaved; "
+             "error as that table measures "
              f"it ({data['table']['error']}, reference `{data['table']['reference']}`).  "
              "Speed-up at equal error, per point of the baseline: the CPU time of the baseline's "
              "cheapest run at least as accurate as the point over that of the cheapest run of "

@@ -31,6 +31,18 @@ from ehdframe.numerics.spectral import SpectralMeridian
 ARC_GAUSS = 16
 
 
+def _quadratic_roots(a: float, b: float, c: float) -> list[float]:
+    """Real roots of a t^2 + b t + c (the cancellation-free form q = -(b + sign(b) sqrt(D))/2,
+    roots q/a and c/q); a linear or constant polynomial gives its root or none."""
+    if a == 0.0:
+        return [-c / b] if b != 0.0 else []
+    disc = b * b - 4.0 * a * c
+    if disc < 0.0:
+        return []
+    q = -0.5 * (b + np.copysign(np.sqrt(disc), b))
+    return [q / a] + ([c / q] if q != 0.0 else [])
+
+
 def _circulant(first_row_entries: dict[int, float], size: int) -> np.ndarray:
     mat = np.zeros((size, size))
     idx = np.arange(size)
@@ -120,15 +132,31 @@ class SplineMeridian(SpectralMeridian):
 
     def _refined_maximum(self, values: np.ndarray, parity: str, start: float,
                          h: float) -> float:
-        """The spline's maximum near alpha = start: sampled 16 times more finely within one
-        spacing of the best sample, three times (the error of a sampled maximum, O(spacing^2),
-        falls by 16^6)."""
-        best = start
-        for _ in range(3):
-            x = np.clip(np.linspace(best - h, best + h, 33), 0.0, np.pi)
-            samples = self.interpolation(x, parity) @ values
-            best, h = x[int(np.argmax(samples))], h / 16.0
-        return float(samples.max())
+        """The spline's maximum on [start - h, start + h] (within [0, pi]), in closed form: on
+        each element it meets, S is a cubic in t and dS/dalpha = 0 is the quadratic
+        3 (M_j+1 - M_j) t^2 + 6 M_j t - (2 M_j + M_j+1) + 6 (f_j+1 - f_j) / h_e^2 = 0
+        (h_e the node spacing); S at its roots in the window and at the window's ends."""
+        f = self._ext(parity) @ values
+        second = self._second @ f
+        size, spacing = 2 * self.n, self.h
+        lo, hi = max(start - h, 0.0), min(start + h, np.pi)
+        best = -np.inf
+        first = min(int(np.floor(lo / spacing)), self.n - 1)
+        last = min(int(np.floor(hi / spacing)), self.n - 1)
+        for j in range(first, last + 1):
+            f_j, f_jp = f[j], f[(j + 1) % size]
+            m_j, m_jp = second[j], second[(j + 1) % size]
+            t_lo = max((lo - j * spacing) / spacing, 0.0)
+            t_hi = min((hi - j * spacing) / spacing, 1.0)
+            a, b = 3.0 * (m_jp - m_j), 6.0 * m_j
+            c = 6.0 * (f_jp - f_j) / spacing**2 - 2.0 * m_j - m_jp
+            roots = np.array(_quadratic_roots(a, b, c))
+            t = np.concatenate([[t_lo, t_hi], roots[(roots > t_lo) & (roots < t_hi)]])
+            u = 1.0 - t
+            spline = (f_j + t * (f_jp - f_j)
+                      - (spacing**2 / 6.0) * t * u * ((1.0 + u) * m_j + (1.0 + t) * m_jp))
+            best = max(best, float(spline.max()))
+        return best
 
     @cached_property
     def _element_integrals(self) -> np.ndarray:

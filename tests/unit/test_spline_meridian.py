@@ -138,3 +138,21 @@ def test_meridional_stretch_sees_an_odd_even_displacement_only_at_second_order()
     assert np.abs(sp.meridional_stretch(g, g0) - 1.0).max() < 1e-3 * eps
     nodal = g.metric / g0.metric - 1.0
     assert np.abs(nodal[15] / alt[15] + 3.0) < 0.1
+
+
+def test_refined_maximum_is_the_spline_maximum_in_its_window():
+    """Regression check of the closed-form maximum (roots of the cubic's derivative per
+    element) against dense samples of the spline in the window start +- h (their own error
+    is below 1e-13 at this spacing)."""
+    rng = np.random.default_rng(1)
+    for n in (16, 60):
+        sp = SplineMeridian(n)
+        a = sp.alpha
+        for _ in range(20):
+            c = rng.normal(size=6) / np.arange(1, 7) ** 2
+            values = np.sin(a) + sum(c[k] * np.sin((k + 2) * a) for k in range(6))
+            start, h = rng.uniform(0.0, np.pi), np.pi / (8 * n)  # maximum()'s window
+            window = np.linspace(max(start - h, 0.0), min(start + h, np.pi), 40001)
+            dense = (sp.interpolation(window, "odd") @ values).max()
+            found = sp._refined_maximum(values, "odd", start, h)
+            assert dense - 1e-14 <= found <= dense + 1e-12  # below: rounding (a few ulps)
