@@ -159,7 +159,7 @@ def equal_error_speedups(data: dict) -> dict[str, float | None]:
 
 def _repeats(data: dict, names: list[str]) -> str:
     """'one run per case and code' or 'K runs per case and code, the least CPU time kept'."""
-    counts = {len(data["this"][n].get("cpu_s_runs", [0])) for n in names}
+    counts = {len(data["this"][n].get("cpu_s_runs", [0])) for n in names if n in data["this"]}
     k = min(counts)
     return ("one run per case and code" if k == 1 else
             f"{k} runs per case and code (interleaved), the one of least CPU time kept")
@@ -211,7 +211,8 @@ def targets_section(rhs, vesicle, memory, canonical, table=None) -> list[str]:
                      + both(memory, lambda d: d["canonical_run"]["peak_mb"], "{:.0f}"))
     if canonical and "default" in canonical["this"]:
         lines.append("- canonical default run, wall / CPU / error, target <= 3 s wall at <= 1e-5 "
-                     "(one run of each, interleaved; the machine's speed drifts): "
+                     f"({_repeats(canonical, ['default'])}; the machine's speed drifts; the time "
+                     "loop only, imports excluded): "
                      + both(canonical, lambda d: (d["default"]["wall_s"], d["default"]["cpu_s"],
                                                   d["default"]["error"]),
                             "{0[0]:.1f} s / {0[1]:.1f} s / {0[2]:.1e}"))
@@ -227,8 +228,8 @@ def targets_section(rhs, vesicle, memory, canonical, table=None) -> list[str]:
         ratios = [canonical["baseline"][n]["cpu_s"] / canonical["this"][n]["cpu_s"]
                   for n in _runs(canonical, "window") if n in canonical["baseline"]]
         lines.append("- the points of the t = 0..30 run-time-against-error table, CPU speed-up "
-                     f"before / this code at their error, target >= 2 at every point: {min(ratios):.2f} to "
-                     f"{max(ratios):.2f}")
+                     "before / this code at the same settings (not at equal error; target >= 2 "
+                     f"at every point): {min(ratios):.2f} to {max(ratios):.2f}")
     if table and "baseline" in table and _runs(table, "table"):
         speedups = equal_error_speedups(table)
         for prefix, what in (("default_", "default method, BDF"), ("radau_", "Radau")):
