@@ -1,7 +1,7 @@
 """Radau with the Jacobian kept across steps (numerics.jacobian_refresh: newton_failure).
 
 Validation against an independent integration: Robertson's stiff kinetics (Hairer & Wanner II,
-IV.10) solved with scipy's own Radau at rtol 1e-11.  Mechanism: a fresh Jacobian is only ever
+IV.1) solved with scipy's own Radau at rtol 1e-11.  Mechanism: a fresh Jacobian is only ever
 computed at a step's start (a Newton failure or the first), and a step that was served the held
 Jacobian leaves it marked not current, so that a later Newton failure refreshes it before the
 step is shortened.
