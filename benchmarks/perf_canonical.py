@@ -195,16 +195,15 @@ def main(argv=None) -> int:
 
     def run_all(group, names, cases, extra, measure_error):
         for name in names:
-            for _ in range(args.repeat):
+            runs = {key: [] for key in roots}
+            for _ in range(args.repeat):  # interleaved: A B A B ...
                 for key, root in roots.items():
-                    run = measure(root, cases[name] + extra)
-                    run["overrides"], run["group"] = cases[name] + extra, group
-                    kept = result[key].get(name) if _ else None
-                    run["cpu_s_runs"] = (kept["cpu_s_runs"] if kept else []) + [run["cpu_s"]]
-                    if kept is None or run["cpu_s"] < kept["cpu_s"]:
-                        result[key][name] = run
-                    else:
-                        kept["cpu_s_runs"] = run["cpu_s_runs"]
+                    runs[key].append(measure(root, cases[name] + extra))
+            for key, done in runs.items():
+                best = min(done, key=lambda run: run["cpu_s"])
+                best.update(overrides=cases[name] + extra, group=group,
+                            cpu_s_runs=[run["cpu_s"] for run in done])
+                result[key][name] = best
             for key in roots:
                 run = result[key][name]
                 run["error"] = measure_error(run, name)

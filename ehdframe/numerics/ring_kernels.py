@@ -196,7 +196,7 @@ class RingPairs:
         f_yy = 2 * r * (K + yh2 * e_d2) * two_over_p
         f_yr = yh * (K - (yh2 - dr_sum) * e_d2) * two_over_p
         f_ry = r * yh * ((yh2 + dr_sum) * e_d2 - K) * two_over_r0p
-        s_far = yh2 + r * r + r0 * r0  # = s
+        s_far = self.s[self._far]
         f_rr = ((yh2 + s_far) * K - (p * p + yh2 * s_far / d2) * E) * two_over_r0p
         yh, r, r0 = self._near_parts()
         i10, i11 = self.series(1, 0), self.series(1, 1)

@@ -78,10 +78,9 @@ class KeptJacobianRadau(integrate.Radau):
     def _jacobian(self, t, y):
         """A fresh Jacobian at the current step's start (a Newton failure, or the first), the
         held one for scipy's request after an accepted step (t is then the new step's)."""
-        held = self._last_jacobian if self._last_jacobian is not None else getattr(self, "J", None)
-        if t != self.t and held is not None:
+        if t != self.t and self._last_jacobian is not None:  # None only in the constructor
             self._served_kept = True
-            return held
+            return self._last_jacobian
         self._last_jacobian = np.asarray(self._fresh_jacobian(t, y), dtype=float)
         return self._last_jacobian
 
