@@ -21,11 +21,6 @@ from scipy.special import ellipe, ellipkm1
 #: lose ~eps / b^2 relative there)
 SERIES_SWITCH = 0.1
 SERIES_TERMS = 26
-#: most near-axis pairs (targets at the poles, tanh-sinh points clustered there) have b far
-#: below the switch: for b < 0.01 the terms in b^2 up to b^8 leave a remainder below ~1e-18
-#: relative (coefficients grow at most like j^(3/2) for k = 5), so five suffice there
-SERIES_SHORT_BELOW = 0.01
-SERIES_SHORT_TERMS = 5
 
 
 def _cos_power_integrals(pmax: int) -> np.ndarray:
@@ -55,33 +50,35 @@ _STACKED = ((1, 0), (1, 1), (3, 0), (3, 1), (3, 2))
 _STACKED_STRESSLET = ((5, 0), (5, 1), (5, 2), (5, 3))
 
 
-def _horner(coeff: np.ndarray, b2: np.ndarray) -> np.ndarray:
-    """sum_m coeff[:, m] b2^m for every row of ``coeff`` (Horner's rule)."""
-    acc = np.repeat(coeff[:, -1:], b2.size, axis=1)
-    for m in range(coeff.shape[1] - 2, -1, -1):
-        acc *= b2
-        acc += coeff[:, m:m + 1]
-    return acc
+_STACKED_COEFFS: dict[tuple, np.ndarray] = {}
+
+
+def _stacked_coefficients(keys: tuple) -> np.ndarray:
+    """The series coefficients of several I_kl as rows, in powers of b^2 (I_kl has only the
+    terms b^j with j + l even; the odd-l rows carry one factor b outside), cached."""
+    if keys not in _STACKED_COEFFS:
+        _STACKED_COEFFS[keys] = np.array([_COEFFS[key][key[1] % 2::2] for key in keys])
+    return _STACKED_COEFFS[keys]
 
 
 def _series_stacked(keys, s: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """The binomial series of several I_kl at once (rows in the order of ``keys``): the first
-    SERIES_SHORT_TERMS terms in b^2 for every pair, the rest only where b >= SERIES_SHORT_BELOW
-    (so the few long sums are the only ones gathered and scattered)."""
-    coeff = np.array([_COEFFS[key][key[1] % 2::2] for key in keys])  # same length per row
-    b2 = b * b
-    acc = _horner(coeff[:, :SERIES_SHORT_TERMS], b2)
-    long = np.flatnonzero(b >= SERIES_SHORT_BELOW)
-    if long.size:
-        b2_long = b2[long]
-        acc[:, long] += (_horner(coeff[:, SERIES_SHORT_TERMS:], b2_long)
-                         * b2_long ** SERIES_SHORT_TERMS)
+    """The binomial series of several I_kl at once (rows in the order of ``keys``): the
+    coefficients (keys x terms) times the powers (b^2)^m (terms x pairs), one matrix product.
+    Every term is positive and b^2 < SERIES_SWITCH^2 = 0.01, so the plain sum of the powers is
+    as accurate as Horner's rule (a few eps) at one vector product per term."""
+    coeff = _stacked_coefficients(tuple(keys))
+    powers = np.empty((coeff.shape[1], b.size))
+    powers[0] = 1.0
+    np.multiply(b, b, out=powers[1])
+    for m in range(2, coeff.shape[1]):
+        np.multiply(powers[m - 1], powers[1], out=powers[m])
+    acc = coeff @ powers
     inv_sqrt = 1.0 / np.sqrt(s)
-    powers = {1: inv_sqrt, 3: inv_sqrt * inv_sqrt * inv_sqrt}
+    scales = {1: inv_sqrt, 3: inv_sqrt * inv_sqrt * inv_sqrt}
     for row, (k, l) in enumerate(keys):
-        scale = powers.get(k)
+        scale = scales.get(k)
         if scale is None:
-            scale = powers[k] = inv_sqrt ** k
+            scale = scales[k] = inv_sqrt ** k
         acc[row] *= scale * b if l % 2 else scale
     return acc
 

@@ -29,8 +29,7 @@ import pytest
 from scipy.integrate import quad
 
 from ehdframe.numerics import ring_kernels
-from ehdframe.numerics.ring_kernels import (SERIES_SHORT_BELOW, SERIES_SWITCH, RingPairs,
-                                            _COEFFS, _series_stacked)
+from ehdframe.numerics.ring_kernels import SERIES_SWITCH, RingPairs, _COEFFS, _series_stacked
 
 RTOL = 1e-12
 KERNELS = ("ls", "ld", "yy", "yr", "ry", "rr")
@@ -186,17 +185,30 @@ def test_branch_switch_is_continuous():
         assert abs(v[1] - v[0]) / abs(v[1]) < 1e-8 + 1e-13  # the points differ by 2e-9 relative
 
 
-def test_short_series_matches_the_full_series(monkeypatch):
-    """Below b = SERIES_SHORT_BELOW the series keeps its first terms only: against the full
-    series every I_kl agrees to 1e-16 relative, from b = 1e-6 up to just below the threshold
-    (catches a truncation too short for the threshold)."""
+# quad reports roundoff where the excess is ~1e-8 of the integral; the agreement to 6.6e-16
+# shows the reference holds there
+@pytest.mark.filterwarnings("ignore::scipy.integrate.IntegrationWarning")
+def test_stacked_series_against_azimuthal_quadrature():
+    """Validation of the near-axis series: every I_kl (k = 1, 3, 5; l = 0..3) of
+    ``_series_stacked`` against Int_0^2pi cos^l(phi) (s - 2 r r0 cos phi)^(-k/2) dphi by quad,
+    from b = 1e-8 up to the switch b = SERIES_SWITCH.  The reference integrates
+    cos^l(phi) [(1 - b cos phi)^(-k/2) - 1] (expm1/log1p: no cancellation) and adds the
+    integral of cos^l exactly, so the odd-l integrals, O(b), keep their relative accuracy.
+    Measured: largest relative error 6.6e-16; tolerance 2e-15 (the series cut after 7 of its 13
+    terms in b^2 gives 1.7e-13 and fails)."""
     keys = list(_COEFFS)
-    b = np.geomspace(1e-6, SERIES_SHORT_BELOW * (1 - 1e-12), 40)
+    b = np.geomspace(1e-8, SERIES_SWITCH * (1 - 1e-12), 17)
     s = np.full_like(b, 1.7)
-    short = _series_stacked(keys, s, b)
-    monkeypatch.setattr(ring_kernels, "SERIES_SHORT_BELOW", 0.0)  # every pair: all the terms
-    full = _series_stacked(keys, s, b)
-    assert np.all(np.abs(short - full) <= 1e-16 * np.abs(full))
+    series = _series_stacked(keys, s, b)
+    exact_cos = {0: 2 * np.pi, 1: 0.0, 2: np.pi, 3: 0.0}
+    for row, (k, l) in enumerate(keys):
+        for i, b_i in enumerate(b):
+            def excess(p, k=k, l=l, b_i=b_i):
+                return np.cos(p) ** l * np.expm1(-0.5 * k * np.log1p(-b_i * np.cos(p)))
+            rest = 2 * quad(excess, 0.0, np.pi, epsabs=0.0, epsrel=1e-13, limit=200)[0]
+            ref = (exact_cos[l] + rest) * s[i] ** (-0.5 * k)
+            err = abs(series[row, i] - ref) / abs(ref)
+            assert err < 2e-15, ((k, l), b_i, series[row, i], ref, err)
 
 
 def test_near_singular_logarithmic_behaviour():

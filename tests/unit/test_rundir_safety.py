@@ -239,7 +239,9 @@ def test_a_locked_directory_is_refused_and_a_stale_lock_taken_over(tmp_path, cap
 def test_two_concurrent_runs_into_one_directory(tmp_path):
     """A real second process while the first one runs: refused with exit 2."""
     out = tmp_path / "run"
-    long = write_config(tmp_path, {**DROP, "dynamics": {"t_end": 1e5},
+    # explicit RK45 on this stiff problem takes ~1e-3 steps: the first run is still going when
+    # the second starts, however fast the machine (an implicit run to t = 1e5 took 1.5 s)
+    long = write_config(tmp_path, {**DROP, "dynamics": {"t_end": 1e5, "method": "RK45"},
                                    "output": {"every": 100.0}}, "long.yaml")
     first = subprocess.Popen([sys.executable, "-m", "ehdframe.cli", "run", str(long), "-o",
                               str(out), "--quiet"], env=ENV)
