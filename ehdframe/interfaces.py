@@ -179,6 +179,9 @@ class FlowSolver(Plugin):
     #: prepared solvers kept by :meth:`prepared` (a right-hand side, or a Jacobian column,
     #: uses one shape at a time)
     PREPARED_CACHE: ClassVar[int] = 4
+    #: whether :meth:`prepare` reads the operators' ``stokes_single``: a simulation in a field
+    #: then has the shape's operators assemble it with the Laplace layers (one product)
+    uses_single_layer: ClassVar[bool] = False
 
     def bind_imposed(self, imposed: ImposedFlow | None) -> None:
         """Add the imposed flow ``imposed`` (None or an inactive one: no imposed flow)."""

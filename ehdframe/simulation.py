@@ -48,6 +48,10 @@ class Simulation:
         c.flow.bind_imposed(c.imposed)
         #: E(t)/E_0 of the applied field (None: the steady field E_0)
         self.waveform = getattr(c, "waveform", None)
+        #: a moving shape in a field whose flow reads the single layer asks every shape for the
+        #: Laplace layers and the Stokeslet: they are assembled together
+        self._layers_together = (not self.frozen and c.electrostatics.needs_field_solve
+                                 and c.flow.uses_single_layer)
 
     def field_amplitude(self, t: float | None) -> float:
         """E(t)/E_0 at time t (1 when t is None: the steady field E_0)."""
@@ -171,10 +175,18 @@ class Simulation:
         shape keeps one set for the whole run (its matrices and factorisations are then
         computed once)."""
         if not self.frozen:
-            return self.discretisation.operators(geometry)
+            return self.operators_for_flow(geometry)
         if getattr(self, "_frozen_operators", None) is None:
             self._frozen_operators = self.discretisation.operators(geometry)
         return self._frozen_operators
+
+    def operators_for_flow(self, geometry: Geometry):
+        """The shape's boundary operators (cached per shape), told to assemble the Laplace
+        layers with the Stokeslet when this simulation needs both on every shape."""
+        operators = self.discretisation.operators(geometry)
+        if self._layers_together and hasattr(operators, "expect_stokes"):
+            operators.expect_stokes()
+        return operators
 
     # -- approximate Jacobian for implicit integrators -----------------------------------------
     def _moving_rate(self, geometry, electric, es, u_y, u_r, apply_filter: bool):

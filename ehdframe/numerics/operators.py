@@ -103,9 +103,35 @@ class SingleAndDoubleLayers:
     ``_assemble(kernels, parity)`` (named kernels -> matrices, in order) of the class that mixes this in (one shape's operators,
     or one surface's layers at another surface's nodes)."""
 
+    #: set by :meth:`expect_stokes`: the Laplace layers and the Stokeslet are assembled together
+    _bundled_layers = False
+
+    def expect_stokes(self) -> None:
+        """Declare that the Stokeslet will be asked for on this shape as well as the Laplace
+        layers: the first of them then assembles both, the even-parity kernels (Laplace single
+        and double, Stokeslet yy and ry) in one batched product, so the interpolation tensor
+        is read once for the four (at N = 32 it is 2.2 MB per parity).  No effect once either
+        was assembled."""
+        if "_laplace" not in self.__dict__ and "stokes_single" not in self.__dict__:
+            self._bundled_layers = True
+
+    @cached_property
+    def _both_layers(self) -> tuple[list[np.ndarray], np.ndarray]:
+        """(Laplace layers, Stokeslet block) assembled together."""
+        _, _, n_y, n_r, _ = self._quad_geometry
+        p = self.pairs
+        m_yy, m_yr, m_ry, m_rr = p.stokeslet
+        single, double, a_yy, a_ry = self._assemble(
+            {"single": p.laplace_single, "double": p.laplace_double(n_y, n_r),
+             "yy": m_yy, "ry": m_ry}, "even")
+        a_yr, a_rr = self._assemble({"yr": m_yr, "rr": m_rr}, "odd")
+        return [single, double], block_2x2(a_yy, a_yr, a_ry, a_rr)
+
     @cached_property
     def _laplace(self) -> list[np.ndarray]:
         """Both Laplace layers, assembled together (every field model uses both)."""
+        if self._bundled_layers:
+            return self._both_layers[0]
         _, _, n_y, n_r, _ = self._quad_geometry
         return self._assemble({"single": self.pairs.laplace_single,
                                "double": self.pairs.laplace_double(n_y, n_r)}, "even")
@@ -124,6 +150,8 @@ class SingleAndDoubleLayers:
     def stokes_single(self) -> np.ndarray:
         """Block matrix [[Syy, Syr], [Sry, Srr]] with u = S @ [f_y, f_r] / (8 pi):
         u(x_i) = (1/(8 pi)) Int G(x_i, x) f(x) dS(x), G = I/|x| + x x/|x|^3."""
+        if self._bundled_layers:
+            return self._both_layers[1]
         m_yy, m_yr, m_ry, m_rr = self.pairs.stokeslet
         a_yy, a_ry = self._assemble({"yy": m_yy, "ry": m_ry}, "even")
         a_yr, a_rr = self._assemble({"yr": m_yr, "rr": m_rr}, "odd")

@@ -47,6 +47,8 @@ def _plain_jacobian(sim, state, electric=True, flow=True):
             rate = sim._frozen_flow_rate(geometry, operators, e_j, es_j)
         else:
             own = sim.discretisation.build_operators(g_j)
+            if electric and flow:  # both layers on the new shape: assembled together, as
+                own.expect_stokes()  # the simulation has them (the same sums, bit for bit)
             es_j = c.electrostatics.evaluate(g_j, own, e_j) if electric else es
             rate = sim._frozen_flow_rate(g_j, own if flow else operators, e_j, es_j)
         jac[:, j] = (rate - base) / step

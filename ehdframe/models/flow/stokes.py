@@ -112,6 +112,7 @@ class StokesFlow(FlowSolver):
     name = "stokes"
     description = "Boundary-integral Stokes flow; double layer only when viscosity_ratio != 1."
     Params = StokesParams
+    uses_single_layer = True
 
     @property
     def prepares_by_assembly(self) -> bool:
