@@ -78,6 +78,10 @@ CASES = {
     "default_n20_rtol3e-6": ("default", ["geometry.n=20", "dynamics.rtol=3e-6",
                                          "dynamics.atol=3e-7"]),
     "default_n20_rtol1e-6": ("default", ["geometry.n=20"]),
+    # half-decade tolerances between the cases around them, so that an equal-error comparison
+    # finds a run of either code close to each point's error
+    "default_n20_rtol3e-7": ("default", ["geometry.n=20", "dynamics.rtol=3e-7",
+                                         "dynamics.atol=3e-8"]),
     "default_n24_rtol1e-5": ("default", ["geometry.n=24", "dynamics.rtol=1e-5"]),
     "default_n24_rtol1e-6": ("default", ["geometry.n=24"]),
     "default_n24_rtol3e-7": ("default", ["geometry.n=24", "dynamics.rtol=3e-7",
@@ -86,10 +90,18 @@ CASES = {
                                          "dynamics.atol=1e-8"]),
     "default_n24_rtol1e-8": ("default", ["geometry.n=24", "dynamics.rtol=1e-8",
                                          "dynamics.atol=1e-10"]),  # N = 24's spatial error
+    "default_n24_rtol3e-8": ("default", ["geometry.n=24", "dynamics.rtol=3e-8",
+                                         "dynamics.atol=3e-9"]),
+    "default_n24_rtol1e-9": ("default", ["geometry.n=24", "dynamics.rtol=1e-9",
+                                         "dynamics.atol=1e-10"]),
     "default_n32_rtol1e-5": ("default", ["geometry.n=32", "dynamics.rtol=1e-5"]),  # Fig. 18's
     "default_n32_rtol1e-6": ("default", ["geometry.n=32"]),
+    "default_n32_rtol1e-7": ("default", ["geometry.n=32", "dynamics.rtol=1e-7",
+                                         "dynamics.atol=1e-8"]),
     "default_n32_rtol1e-8": ("default", ["geometry.n=32", "dynamics.rtol=1e-8",
                                          "dynamics.atol=1e-9"]),
+    "default_n32_rtol3e-9": ("default", ["geometry.n=32", "dynamics.rtol=3e-9",
+                                         "dynamics.atol=3e-10"]),
     "default_n32_rtol1e-9": ("default", ["geometry.n=32", "dynamics.rtol=1e-9",
                                          "dynamics.atol=1e-10"]),
     "default_n40_rtol1e-6": ("default", ["geometry.n=40"]),
