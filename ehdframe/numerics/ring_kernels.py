@@ -120,8 +120,8 @@ class RingPairs:
 
     def series(self, k: int, l: int) -> np.ndarray:
         """I_kl on the near-axis pairs (binomial series), cached; the first request of a
-        Laplace/Stokeslet (or stresslet) I_kl evaluates all of that group in one stacked Horner
-        recursion."""
+        Laplace/Stokeslet (or stresslet) I_kl evaluates all of that group in one matrix product
+        (:func:`_series_stacked`)."""
         cache = self.__dict__.setdefault("_series", {})
         if (k, l) not in cache:
             group = next((g for g in (_STACKED, _STACKED_STRESSLET) if (k, l) in g), [(k, l)])
