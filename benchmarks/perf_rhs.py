@@ -40,26 +40,27 @@ CASES = {
 PROFILED = ("capsule_lambda1", "capsule_lambda2")
 
 
-def load_config(root: Path, source, extra: dict):
-    """The validated config of a case (a file under ``root`` or a mapping), blocks updated."""
+def load_config(root: Path, source, extra: dict, n: int = 32):
+    """The validated config of a case (a file under ``root`` or a mapping) at N = ``n``, blocks
+    updated."""
     import yaml
 
     from ehdframe.config import validate_config
 
     data = (yaml.safe_load((root / source).read_text()) if isinstance(source, str)
             else json.loads(json.dumps(source)))
-    data["geometry"] = {**data.get("geometry", {}), "n": 32}  # every case at N = 32
+    data["geometry"] = {**data.get("geometry", {}), "n": n}  # the cases here: N = 32
     for key, block in extra.items():  # "replace": the block replaces the file's
         block = dict(block)
         data[key] = block if block.pop("replace", False) else {**data.get(key, {}), **block}
     return validate_config(data)
 
 
-def simulation(root: Path, source, extra: dict):
+def simulation(root: Path, source, extra: dict, n: int = 32):
     from ehdframe.config import resolve
     from ehdframe.simulation import Simulation
 
-    cfg = load_config(root, source, extra)
+    cfg = load_config(root, source, extra, n)
     sim = Simulation(cfg, resolve(cfg)[0])
     return sim, sim.initial_state()
 

@@ -32,7 +32,7 @@ def worker(root: Path, repeat: int) -> dict:
 
     seconds = {}
     for n in SIZES:
-        sim, state = simulation(root, vesicle(n), {})
+        sim, state = simulation(root, vesicle(n), {}, n)
         seconds[n] = median_cpu(lambda: sim.rhs(0.0, state), repeat)
     slope = np.polyfit(np.log(SIZES), np.log([seconds[n] for n in SIZES]), 1)[0]
     return {"seconds_per_rhs": {str(n): s for n, s in seconds.items()},
