@@ -61,9 +61,12 @@ def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: boo
         trial[j] += step
         if j < n_shape:
             g_j, _ = sim.unpack(trial)
-            own = (None if not (resolve_electric or resolve_flow)
-                   else sim.operators_for_flow(g_j) if resolve_electric and resolve_flow
-                   else sim.discretisation.operators(g_j))
+            if resolve_electric and resolve_flow:  # both layers: assembled together
+                own = sim.operators_for_flow(g_j)
+            elif resolve_electric or resolve_flow:
+                own = sim.discretisation.operators(g_j)
+            else:
+                own = None
             es_j = c.electrostatics.evaluate(g_j, own, electric) if resolve_electric else es
             rate = sim._frozen_flow_rate(g_j, own if resolve_flow else operators, electric,
                                          es_j)

@@ -28,7 +28,6 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from ehdframe.numerics import ring_kernels
 from ehdframe.numerics.ring_kernels import SERIES_SWITCH, RingPairs, _COEFFS, _series_stacked
 
 RTOL = 1e-12
