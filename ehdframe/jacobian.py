@@ -62,7 +62,7 @@ def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: boo
         if j < n_shape:
             g_j, _ = sim.unpack(trial)
             if resolve_electric and resolve_flow:  # both layers: assembled together
-                own = sim.operators_for_flow(g_j)
+                own = sim._operators(g_j)
             elif resolve_electric or resolve_flow:
                 own = sim.discretisation.operators(g_j)
             else:

@@ -171,22 +171,18 @@ class Simulation:
         return self.evaluate(state, t=t).rate
 
     def _operators(self, geometry: Geometry):
-        """Boundary operators of the shape (the discretisation's, cached per shape); a frozen
+        """Boundary operators of the shape (the discretisation's, cached per shape), told to
+        assemble the Laplace layers with the Stokeslet where every shape needs both; a frozen
         shape keeps one set for the whole run (its matrices and factorisations are then
         computed once)."""
         if not self.frozen:
-            return self.operators_for_flow(geometry)
+            operators = self.discretisation.operators(geometry)
+            if self._layers_together and hasattr(operators, "expect_stokes"):
+                operators.expect_stokes()  # both on every shape: one assembly
+            return operators
         if getattr(self, "_frozen_operators", None) is None:
             self._frozen_operators = self.discretisation.operators(geometry)
         return self._frozen_operators
-
-    def operators_for_flow(self, geometry: Geometry):
-        """The shape's boundary operators (cached per shape), told to assemble the Laplace
-        layers with the Stokeslet when this simulation needs both on every shape."""
-        operators = self.discretisation.operators(geometry)
-        if self._layers_together and hasattr(operators, "expect_stokes"):
-            operators.expect_stokes()
-        return operators
 
     # -- approximate Jacobian for implicit integrators -----------------------------------------
     def _moving_rate(self, geometry, electric, es, u_y, u_r, apply_filter: bool):

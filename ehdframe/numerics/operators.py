@@ -115,26 +115,40 @@ class SingleAndDoubleLayers:
         if "_laplace" not in self.__dict__ and "stokes_single" not in self.__dict__:
             self._bundled_layers = True
 
+    def _layer_matrices(self, laplace: bool, stokes: bool) -> dict[str, np.ndarray]:
+        """The matrices of the Laplace layers ("single", "double") and/or of the Stokeslet
+        ("yy", "ry", "yr", "rr"), the even-parity ones in one batched product."""
+        p = self.pairs
+        even, odd = {}, {}
+        if laplace:
+            _, _, n_y, n_r, _ = self._quad_geometry
+            even.update(single=p.laplace_single, double=p.laplace_double(n_y, n_r))
+        if stokes:
+            m_yy, m_yr, m_ry, m_rr = p.stokeslet
+            even.update(yy=m_yy, ry=m_ry)
+            odd.update(yr=m_yr, rr=m_rr)
+        out = dict(zip(even, self._assemble(even, "even")))
+        if odd:
+            out.update(zip(odd, self._assemble(odd, "odd")))
+        return out
+
+    @staticmethod
+    def _stokes_block(m: dict[str, np.ndarray]) -> np.ndarray:
+        return block_2x2(m["yy"], m["yr"], m["ry"], m["rr"])
+
     @cached_property
     def _both_layers(self) -> tuple[list[np.ndarray], np.ndarray]:
         """(Laplace layers, Stokeslet block) assembled together."""
-        _, _, n_y, n_r, _ = self._quad_geometry
-        p = self.pairs
-        m_yy, m_yr, m_ry, m_rr = p.stokeslet
-        single, double, a_yy, a_ry = self._assemble(
-            {"single": p.laplace_single, "double": p.laplace_double(n_y, n_r),
-             "yy": m_yy, "ry": m_ry}, "even")
-        a_yr, a_rr = self._assemble({"yr": m_yr, "rr": m_rr}, "odd")
-        return [single, double], block_2x2(a_yy, a_yr, a_ry, a_rr)
+        m = self._layer_matrices(laplace=True, stokes=True)
+        return [m["single"], m["double"]], self._stokes_block(m)
 
     @cached_property
     def _laplace(self) -> list[np.ndarray]:
         """Both Laplace layers, assembled together (every field model uses both)."""
         if self._bundled_layers:
             return self._both_layers[0]
-        _, _, n_y, n_r, _ = self._quad_geometry
-        return self._assemble({"single": self.pairs.laplace_single,
-                               "double": self.pairs.laplace_double(n_y, n_r)}, "even")
+        m = self._layer_matrices(laplace=True, stokes=False)
+        return [m["single"], m["double"]]
 
     @property
     def laplace_single(self) -> np.ndarray:
@@ -152,10 +166,7 @@ class SingleAndDoubleLayers:
         u(x_i) = (1/(8 pi)) Int G(x_i, x) f(x) dS(x), G = I/|x| + x x/|x|^3."""
         if self._bundled_layers:
             return self._both_layers[1]
-        m_yy, m_yr, m_ry, m_rr = self.pairs.stokeslet
-        a_yy, a_ry = self._assemble({"yy": m_yy, "ry": m_ry}, "even")
-        a_yr, a_rr = self._assemble({"yr": m_yr, "rr": m_rr}, "odd")
-        return block_2x2(a_yy, a_yr, a_ry, a_rr)
+        return self._stokes_block(self._layer_matrices(laplace=False, stokes=True))
 
     def transmission(self, a_in: float, a_out: float = 1.0):
         """The electrostatic transmission solver of a shape's operators for this flux ratio
