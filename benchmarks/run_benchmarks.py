@@ -48,7 +48,7 @@ def sphere_electrostatics():
     def spectral(n):
         sp = SpectralMeridian(n)
         quad = TargetQuadrature(sp)
-        quad.interp_even, quad.interp_odd  # built once per N, not per step
+        quad.half("even"), quad.half("odd")  # built once per N, not per step
         geometry = initial_shape(sp)
         return sp, lambda: BoundaryOperators(geometry, quad)
 

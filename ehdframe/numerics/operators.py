@@ -97,6 +97,53 @@ def taylor_differences(rows, field: np.ndarray) -> np.ndarray:
     return np.einsum("pk,pk->p", powers, (stack @ field).T[targets])
 
 
+def _point_geometry(quadrature, y, r, y_a, r_a):
+    """(y, r, n_y, n_r, weights x metric) at the quadrature points."""
+    metric = np.sqrt(y_a * y_a + r_a * r_a)  # O(1) values: no need for hypot's scaling
+    return y, r, r_a / metric, -y_a / metric, quadrature.weights * metric
+
+
+def _mirrored_values(quadrature, parity: str, fields: list[np.ndarray]) -> list[np.ndarray]:
+    """The nodal fields of ``parity`` at every target's points of a mirrored rule, from its
+    half tensor: targets 0..h = N//2 directly, target N - m as target m's values of the
+    reversed field, its points reversed (one product for the fields and their reverses)."""
+    n = fields[0].size - 1
+    h, k = n // 2, len(fields)
+    stack = np.stack(fields + [f[::-1] for f in fields])
+    flat_t = quadrature.half_flat_t(parity)
+    if flat_t is not None:
+        values = stack @ flat_t
+    else:
+        values = (quadrature.half(parity).reshape(-1, n + 1) @ stack.T).T
+    values = values.reshape(2 * k, h + 1, -1)
+    out = []
+    for a in range(k):
+        full = np.empty((n + 1, values.shape[2]))
+        full[:h + 1] = values[a]
+        full[h + 1:] = values[k + a, n - h - 1::-1, ::-1]  # targets h+1..N: m = N-h-1..0
+        out.append(full)
+    return out
+
+
+def _mirrored_assembly(half: np.ndarray, kernels: list[np.ndarray],
+                       weights: np.ndarray) -> list[np.ndarray]:
+    """A_k[i, :] = sum_q w_iq k(i, q) interp[i, q, :] with the half tensor of a mirrored rule:
+    target m <= N//2 and its mirror N - m (points reversed, result's columns reversed) share
+    one product (2 kernels' rows x Q) @ half[m] (an even N's middle target has no partner:
+    its second rows are zero)."""
+    n, k = weights.shape[0] - 1, len(kernels)
+    h, partners = n // 2, n - n // 2  # targets h+1..N are the mirrors of m = partners-1..0
+    stacked = np.zeros((h + 1, 2 * k, weights.shape[1]))
+    for row, kernel in enumerate(kernels):
+        np.multiply(kernel[:h + 1], weights[:h + 1], out=stacked[:, row])
+        np.multiply(kernel[:h:-1, ::-1], weights[:h:-1, ::-1], out=stacked[:partners, k + row])
+    product = np.matmul(stacked, half)
+    out = np.empty((k, n + 1, n + 1))
+    out[:, :h + 1] = product[:, :k].transpose(1, 0, 2)
+    out[:, h + 1:] = product[partners - 1::-1, k:, ::-1].transpose(1, 0, 2)
+    return list(out)
+
+
 class SingleAndDoubleLayers:
     """The Laplace single and double layers and the Stokeslet as matrices, given the ring
     pairs (``pairs``), the source normals (``_quad_geometry``, items 2-3) and the assembly
@@ -110,8 +157,8 @@ class SingleAndDoubleLayers:
         """Declare that the Stokeslet will be asked for on this shape as well as the Laplace
         layers: the first of them then assembles both, the even-parity kernels (Laplace single
         and double, Stokeslet yy and ry) in one batched product, so the interpolation tensor
-        is read once for the four (at N = 32 it is 2.2 MB per parity).  No effect once either
-        was assembled."""
+        is read once for the four (at N = 32 its stored half is 1.1 MB per parity).  No
+        effect once either was assembled."""
         if "_laplace" not in self.__dict__ and "stokes_single" not in self.__dict__:
             self._bundled_layers = True
 
@@ -191,7 +238,11 @@ class BoundaryOperators(SingleAndDoubleLayers):
     @cached_property
     def _quad_geometry(self):
         g, q = self.geometry, self.quadrature
-        shape = q.interp_even.shape[:2]
+        if q.mirrored:
+            y, r_a = _mirrored_values(q, "even", [g.y, g.r_a])
+            r, y_a = _mirrored_values(q, "odd", [g.r, g.y_a])
+            return _point_geometry(q, y, r, y_a, r_a)
+        shape = q.points.shape
         even_t, odd_t = q.interp_flat_t("even"), q.interp_flat_t("odd")
         if even_t is not None and odd_t is not None:
             y, r_a = np.stack([g.y, g.r_a]) @ even_t
@@ -199,9 +250,7 @@ class BoundaryOperators(SingleAndDoubleLayers):
         else:
             y, r_a = (q.interp_even.reshape(-1, g.n + 1) @ np.stack([g.y, g.r_a], 1)).T
             r, y_a = (q.interp_odd.reshape(-1, g.n + 1) @ np.stack([g.r, g.y_a], 1)).T
-        y, r, y_a, r_a = (a.reshape(shape) for a in (y, r, y_a, r_a))
-        metric = np.sqrt(y_a * y_a + r_a * r_a)  # O(1) values: no need for hypot's scaling
-        return y, r, r_a / metric, -y_a / metric, q.weights * metric
+        return _point_geometry(q, *(a.reshape(shape) for a in (y, r, y_a, r_a)))
 
     @cached_property
     def pairs(self) -> RingPairs:
@@ -219,8 +268,12 @@ class BoundaryOperators(SingleAndDoubleLayers):
 
     def _assemble(self, kernels: dict[str, np.ndarray], parity: str) -> list[np.ndarray]:
         """Matrices A_k[i, j] = sum_q w_iq k(i, q) L_j(alpha_iq) for several kernels k at once
-        (one batched matrix product per target: (kernels x Q) @ (Q x N+1))."""
+        (one batched matrix product per target: (kernels x Q) @ (Q x N+1); for a mirrored
+        rule per pair of mirror targets, :func:`_mirrored_assembly`)."""
         weights = self._quad_geometry[4]
+        if self.quadrature.mirrored:
+            return _mirrored_assembly(self.quadrature.half(parity), list(kernels.values()),
+                                      weights)
         interp = self.quadrature.interp_even if parity == "even" else self.quadrature.interp_odd
         stacked = np.empty((weights.shape[0], len(kernels), weights.shape[1]))
         for row, kernel in enumerate(kernels.values()):

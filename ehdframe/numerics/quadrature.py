@@ -35,15 +35,26 @@ def tanh_sinh(levels: int, u_max: float = 3.2) -> tuple[np.ndarray, np.ndarray, 
     return x, w, one_minus
 
 
-#: largest interpolation tensor (numbers) also kept transposed (interp_flat_t): 4 MB, N <= 40
+#: largest interpolation tensor (numbers) also kept transposed (interp_flat_t, half_flat_t):
+#: 4 MB, N <= 40 for the full tensor, N <= 50 for a mirrored rule's half
 FLAT_TRANSPOSED_MAX = 1 << 19
 
 
 class _Interpolating:
-    """Interpolation matrices from nodal values to the points (built once per N)."""
+    """Interpolation matrices from nodal values to the points (built once per N).
+
+    A rule is ``mirrored`` when target N - i's points are the mirror images pi - alpha of
+    target i's in reverse order.  The meridian's nodes are symmetric under alpha -> pi - alpha
+    and so is the interpolation space of either parity, so interpolating a nodal field f at
+    target N - i's point q is interpolating the reversed field f[::-1] at target i's point
+    Q - 1 - q: interp[N - i, q, j] = interp[i, Q - 1 - q, N - j].  The boundary operators then
+    read only the targets 0..N//2 (:meth:`half`), half the tensor and half its memory traffic.
+    """
 
     spectral: SpectralMeridian
     points: np.ndarray
+    #: set by rules whose points have the mirror symmetry above
+    mirrored = False
 
     @property
     def size(self) -> int:
@@ -70,6 +81,26 @@ class _Interpolating:
                              if interp.size <= FLAT_TRANSPOSED_MAX else None)
         return cache[parity]
 
+    def half(self, parity: str) -> np.ndarray:
+        """(N//2 + 1, Q, N+1): the interpolation of ``parity`` for the targets 0..N//2 only
+        (those of a ``mirrored`` rule; built without the full tensor, cached)."""
+        cache = self.__dict__.setdefault("_half", {})
+        if parity not in cache:
+            cache[parity] = self.spectral.interpolation(
+                self.points[:self.spectral.n // 2 + 1], parity)
+        return cache[parity]
+
+    def half_flat_t(self, parity: str) -> np.ndarray | None:
+        """:meth:`half` as one C-ordered (N+1, (N//2 + 1) Q) matrix (see
+        :meth:`interp_flat_t`), cached while it holds at most FLAT_TRANSPOSED_MAX numbers;
+        None above."""
+        cache = self.__dict__.setdefault("_half_flat_t", {})
+        if parity not in cache:
+            half = self.half(parity)
+            cache[parity] = (np.ascontiguousarray(half.reshape(-1, half.shape[2]).T)
+                             if half.size <= FLAT_TRANSPOSED_MAX else None)
+        return cache[parity]
+
 
 @dataclass
 class TargetQuadrature(_Interpolating):
@@ -78,7 +109,8 @@ class TargetQuadrature(_Interpolating):
 
     spectral: SpectralMeridian
     #: tanh-sinh points per half-interval side; None: 2 N (>= 24) up to N = 96, then 5 N / 4
-    #: (memory: the interpolation tensors hold 2 (N+1)^2 (4 levels + 2) numbers).  With 2 N the
+    #: (memory: the interpolation tensors of targets 0..N//2 hold 2 (N//2 + 1) (N+1)
+    #: (4 levels + 2) numbers).  With 2 N the
     #: density modes up to N/2 are integrated to ~1e-13 and the transmission system's
     #: condition number stays ~3 N; with 5 N / 4 the top modes lose accuracy (S[P_{N/2}] ~1e-9)
     levels: int | None = None
@@ -103,6 +135,10 @@ class TargetQuadrature(_Interpolating):
         off_left[-1], off_right[-1] = -0.5 * np.pi - 0.5 * np.pi * one_minus, -0.5 * np.pi * one_minus
         self.offsets = np.concatenate([off_left, off_right], axis=1)
         self.weights = np.concatenate([lo[:, None] * w, (np.pi - lo)[:, None] * w], axis=1)
+        # the tanh-sinh rule is symmetric (x_k = 1 - x_{-k}) and the targets' split points are
+        # too, so target N - i's points mirror target i's in reverse order (each target keeps
+        # its own weights: only the points' symmetry is used)
+        self.mirrored = bool(np.abs(np.pi - self.points[::-1, ::-1] - self.points).max() < 1e-13)
 
 
 @dataclass

@@ -23,9 +23,12 @@ from ehdframe.io.writer import read_snapshots
 from ehdframe.runner import Runner, run_simulation
 from ehdframe.simulation import Simulation
 
+# dt_max: this drop stays spherical, so its steps grow as fast as the error control allows on
+# rounding noise; the limit keeps several steps per snapshot (a stop after the third
+# snapshot must come before t_end, whatever the noise)
 DROP = {"scene": "drop", "geometry": {"n": 8}, "field": {"model": "leaky_dielectric",
                                                           "ca": 0.3},
-        "dynamics": {"t_end": 2.0}, "output": {"every": 0.5}}
+        "dynamics": {"t_end": 2.0, "dt_max": 0.25}, "output": {"every": 0.5}}
 ENV = {**os.environ, "EHDFRAME_NO_ENTRYPOINTS": "1"}
 CKPT, LEGACY = "checkpoint.npz", "checkpoint.pkl"
 
