@@ -14,20 +14,11 @@ import numpy as np
 
 from ehdframe.numerics.dense import block_2x2
 from ehdframe.numerics.geometry import Geometry
-from ehdframe.numerics.quadrature import TargetQuadrature
+from ehdframe.numerics.quadrature import TargetQuadrature, mirrored_assembly, mirrored_values
 from ehdframe.numerics.ring_kernels import RingPairs
+from ehdframe.numerics.taylor import taylor_differences, taylor_rows
 from ehdframe.numerics.paper_quadrature import ring_stresslet_closed
 
-
-#: quadrature points closer than TAYLOR_RADIUS / N (in alpha) to their target get y - y0,
-#: r - r0 from a Taylor expansion at the target: plain differences of interpolated values
-#: carry an absolute rounding error ~1e-16 that the double layer's n . (x - x0) / d^2
-#: amplifies like 1/d.  With |delta| <= 1/N every resolved mode has k |delta| <= 1, so order 10
-#: truncates at ~1/11! of its amplitude.  Measured, D[1] = -1/2 on a sphere, spheroids and a
-#: bumpy shape at N = 64: max error 3e-14 - 3e-13 (was 3e-12 - 9e-12 with a fixed radius 1e-3
-#: and order 5)
-TAYLOR_RADIUS = 1.0
-TAYLOR_ORDER = 10
 
 #: pairs with 1 - m = d^2 / P^2 at least this take the closed-form ring stresslet of the
 #: cosine moments I_5l (paper_quadrature.ring_stresslet_closed), the others the closed form of
@@ -38,110 +29,10 @@ TAYLOR_ORDER = 10
 STRESSLET_CLOSED_FORM = 0.01
 
 
-def _taylor_difference(geometry: Geometry, field: np.ndarray, parity: str,
-                       targets: np.ndarray, offsets: np.ndarray) -> np.ndarray:
-    """f(alpha_i + delta) - f(alpha_i) = sum_k f^(k)(alpha_i) delta^k / k!, k <= TAYLOR_ORDER,
-    for the (target index i, offset delta) pairs given."""
-    sp = geometry.spectral
-    out = np.zeros_like(offsets)
-    deriv, term = field, np.ones_like(offsets)
-    for k in range(1, TAYLOR_ORDER + 1):
-        deriv = (sp.d_even if parity == "even" else sp.d_odd) @ deriv
-        parity = "odd" if parity == "even" else "even"
-        term = term * offsets / k
-        out += deriv[targets] * term
-    return out
-
-
-#: the near pairs' whole Taylor sum is kept as one (pairs x N+1) matrix while it holds at most
-#: this many numbers, 2 MB per parity (one matrix-vector product per field instead of
-#: TAYLOR_ORDER, which matters where a right-hand side is cheap; 1e5 numbers at N = 32, 7e5 at
-#: N = 64); above it the derivative stack is applied per field (the matrix would be 0.2 GB at
-#: N = 256)
-TAYLOR_MATRIX_MAX = 1 << 18
-
-
-def _taylor_rows(quadrature: TargetQuadrature, spectral, parity: str):
-    """(targets, points, powers, derivatives, matrix) for :func:`taylor_differences` at the
-    quadrature's near pairs: powers[p, k - 1] = delta_p^k / k!, the derivative matrices D^k of
-    the field's parity (k = 1..TAYLOR_ORDER), stacked, and ``matrix[p] = sum_k powers[p, k - 1]
-    D^k[target_p]`` when it holds at most TAYLOR_MATRIX_MAX numbers (else None); they depend
-    only on N, so they are built once per quadrature (cached on it)."""
-    cache = quadrature.__dict__.setdefault("_taylor_rows", {})
-    if parity not in cache:
-        targets, points = np.nonzero(np.abs(quadrature.offsets) < TAYLOR_RADIUS / spectral.n)
-        offsets = quadrature.offsets[targets, points]
-        powers = np.empty((offsets.size, TAYLOR_ORDER))
-        stack = np.empty((TAYLOR_ORDER, spectral.n + 1, spectral.n + 1))
-        deriv, term, kind = np.eye(spectral.n + 1), np.ones_like(offsets), parity
-        for k in range(1, TAYLOR_ORDER + 1):
-            deriv = (spectral.d_even if kind == "even" else spectral.d_odd) @ deriv
-            kind = "odd" if kind == "even" else "even"
-            term = term * offsets / k
-            powers[:, k - 1], stack[k - 1] = term, deriv
-        matrix = None
-        if offsets.size * (spectral.n + 1) <= TAYLOR_MATRIX_MAX:
-            matrix = np.zeros((offsets.size, spectral.n + 1))
-            for k in range(TAYLOR_ORDER):  # term by term: no (order x pairs x N+1) temporary
-                matrix += powers[:, k:k + 1] * stack[k][targets]
-        cache[parity] = (targets, points, powers, stack, matrix)
-    return cache[parity]
-
-
-def taylor_differences(rows, field: np.ndarray) -> np.ndarray:
-    """f(alpha_i + delta) - f(alpha_i) at the near pairs of ``rows`` (:func:`_taylor_rows`):
-    sum_k (D^k f)(alpha_i) delta^k / k!, the same sum as :func:`_taylor_difference`."""
-    targets, _, powers, stack, matrix = rows
-    if matrix is not None:
-        return matrix @ field
-    return np.einsum("pk,pk->p", powers, (stack @ field).T[targets])
-
-
 def _point_geometry(quadrature, y, r, y_a, r_a):
     """(y, r, n_y, n_r, weights x metric) at the quadrature points."""
     metric = np.sqrt(y_a * y_a + r_a * r_a)  # O(1) values: no need for hypot's scaling
     return y, r, r_a / metric, -y_a / metric, quadrature.weights * metric
-
-
-def _mirrored_values(quadrature, parity: str, fields: list[np.ndarray]) -> list[np.ndarray]:
-    """The nodal fields of ``parity`` at every target's points of a mirrored rule, from its
-    half tensor: targets 0..h = N//2 directly, target N - m as target m's values of the
-    reversed field, its points reversed (one product for the fields and their reverses)."""
-    n = fields[0].size - 1
-    h, k = n // 2, len(fields)
-    stack = np.stack(fields + [f[::-1] for f in fields])
-    flat_t = quadrature.half_flat_t(parity)
-    if flat_t is not None:
-        values = stack @ flat_t
-    else:
-        values = (quadrature.half(parity).reshape(-1, n + 1) @ stack.T).T
-    values = values.reshape(2 * k, h + 1, -1)
-    out = []
-    for a in range(k):
-        full = np.empty((n + 1, values.shape[2]))
-        full[:h + 1] = values[a]
-        full[h + 1:] = values[k + a, n - h - 1::-1, ::-1]  # targets h+1..N: m = N-h-1..0
-        out.append(full)
-    return out
-
-
-def _mirrored_assembly(half: np.ndarray, kernels: list[np.ndarray],
-                       weights: np.ndarray) -> list[np.ndarray]:
-    """A_k[i, :] = sum_q w_iq k(i, q) interp[i, q, :] with the half tensor of a mirrored rule:
-    target m <= N//2 and its mirror N - m (points reversed, result's columns reversed) share
-    one product (2 kernels' rows x Q) @ half[m] (an even N's middle target has no partner:
-    its second rows are zero)."""
-    n, k = weights.shape[0] - 1, len(kernels)
-    h, partners = n // 2, n - n // 2  # targets h+1..N are the mirrors of m = partners-1..0
-    stacked = np.zeros((h + 1, 2 * k, weights.shape[1]))
-    for row, kernel in enumerate(kernels):
-        np.multiply(kernel[:h + 1], weights[:h + 1], out=stacked[:, row])
-        np.multiply(kernel[:h:-1, ::-1], weights[:h:-1, ::-1], out=stacked[:partners, k + row])
-    product = np.matmul(stacked, half)
-    out = np.empty((k, n + 1, n + 1))
-    out[:, :h + 1] = product[:, :k].transpose(1, 0, 2)
-    out[:, h + 1:] = product[partners - 1::-1, k:, ::-1].transpose(1, 0, 2)
-    return list(out)
 
 
 class SingleAndDoubleLayers:
@@ -239,8 +130,8 @@ class BoundaryOperators(SingleAndDoubleLayers):
     def _quad_geometry(self):
         g, q = self.geometry, self.quadrature
         if q.mirrored:
-            y, r_a = _mirrored_values(q, "even", [g.y, g.r_a])
-            r, y_a = _mirrored_values(q, "odd", [g.r, g.y_a])
+            y, r_a = mirrored_values(q, "even", [g.y, g.r_a])
+            r, y_a = mirrored_values(q, "odd", [g.r, g.y_a])
             return _point_geometry(q, y, r, y_a, r_a)
         shape = q.points.shape
         even_t, odd_t = q.interp_flat_t("even"), q.interp_flat_t("odd")
@@ -260,27 +151,26 @@ class BoundaryOperators(SingleAndDoubleLayers):
         y0, r0 = np.empty_like(y), np.empty_like(y)
         y0[...], r0[...] = g.y[:, None], g.r[:, None]
         yh, dr = y - y0, r - r0
-        rows = _taylor_rows(q, g.spectral, "even")
+        rows = taylor_rows(q, g.spectral, "even")
         yh[rows[0], rows[1]] = taylor_differences(rows, g.y)
-        rows = _taylor_rows(q, g.spectral, "odd")
+        rows = taylor_rows(q, g.spectral, "odd")
         dr[rows[0], rows[1]] = taylor_differences(rows, g.r)
         return RingPairs(y0, r0, y0 + yh, r0 + dr, yh=yh, dr=dr)
 
     def _assemble(self, kernels: dict[str, np.ndarray], parity: str) -> list[np.ndarray]:
         """Matrices A_k[i, j] = sum_q w_iq k(i, q) L_j(alpha_iq) for several kernels k at once
         (one batched matrix product per target: (kernels x Q) @ (Q x N+1); for a mirrored
-        rule per pair of mirror targets, :func:`_mirrored_assembly`)."""
+        rule per pair of mirror targets,
+        :func:`~ehdframe.numerics.quadrature.mirrored_assembly`)."""
         weights = self._quad_geometry[4]
         if self.quadrature.mirrored:
-            return _mirrored_assembly(self.quadrature.half(parity), list(kernels.values()),
+            return mirrored_assembly(self.quadrature.half(parity), list(kernels.values()),
                                       weights)
         interp = self.quadrature.interp_even if parity == "even" else self.quadrature.interp_odd
         stacked = np.empty((weights.shape[0], len(kernels), weights.shape[1]))
         for row, kernel in enumerate(kernels.values()):
             np.multiply(kernel, weights, out=stacked[:, row, :])
         return list(np.matmul(stacked, interp).transpose(1, 0, 2))
-
-
 
     @cached_property
     def stokes_double(self) -> np.ndarray:

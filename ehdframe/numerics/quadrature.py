@@ -102,6 +102,47 @@ class _Interpolating:
         return cache[parity]
 
 
+def mirrored_values(quadrature, parity: str, fields: list[np.ndarray]) -> list[np.ndarray]:
+    """The nodal fields of ``parity`` at every target's points of a mirrored rule, from its
+    half tensor: targets 0..h = N//2 directly, target N - m as target m's values of the
+    reversed field, its points reversed (one product for the fields and their reverses)."""
+    n = fields[0].size - 1
+    h, k = n // 2, len(fields)
+    stack = np.stack(fields + [f[::-1] for f in fields])
+    flat_t = quadrature.half_flat_t(parity)
+    if flat_t is not None:
+        values = stack @ flat_t
+    else:
+        values = (quadrature.half(parity).reshape(-1, n + 1) @ stack.T).T
+    values = values.reshape(2 * k, h + 1, -1)
+    out = []
+    for a in range(k):
+        full = np.empty((n + 1, values.shape[2]))
+        full[:h + 1] = values[a]
+        full[h + 1:] = values[k + a, n - h - 1::-1, ::-1]  # targets h+1..N: m = N-h-1..0
+        out.append(full)
+    return out
+
+
+def mirrored_assembly(half: np.ndarray, kernels: list[np.ndarray],
+                       weights: np.ndarray) -> list[np.ndarray]:
+    """A_k[i, :] = sum_q w_iq k(i, q) interp[i, q, :] with the half tensor of a mirrored rule:
+    target m <= N//2 and its mirror N - m (points reversed, result's columns reversed) share
+    one product (2 kernels' rows x Q) @ half[m] (an even N's middle target has no partner:
+    its second rows are zero)."""
+    n, k = weights.shape[0] - 1, len(kernels)
+    h, partners = n // 2, n - n // 2  # targets h+1..N are the mirrors of m = partners-1..0
+    stacked = np.zeros((h + 1, 2 * k, weights.shape[1]))
+    for row, kernel in enumerate(kernels):
+        np.multiply(kernel[:h + 1], weights[:h + 1], out=stacked[:, row])
+        np.multiply(kernel[:h:-1, ::-1], weights[:h:-1, ::-1], out=stacked[:partners, k + row])
+    product = np.matmul(stacked, half)
+    out = np.empty((k, n + 1, n + 1))
+    out[:, :h + 1] = product[:, :k].transpose(1, 0, 2)
+    out[:, h + 1:] = product[partners - 1::-1, k:, ::-1].transpose(1, 0, 2)
+    return list(out)
+
+
 @dataclass
 class TargetQuadrature(_Interpolating):
     """Quadrature points alpha_q (N+1, Q) and weights w_q for each target node, and the

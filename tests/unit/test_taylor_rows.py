@@ -4,8 +4,8 @@
 import numpy as np
 
 from ehdframe.numerics.geometry import Geometry
-from ehdframe.numerics.operators import (BoundaryOperators, _taylor_difference, _taylor_rows,
-                                         taylor_differences)
+from ehdframe.numerics.operators import BoundaryOperators
+from ehdframe.numerics.taylor import taylor_difference, taylor_differences, taylor_rows
 from ehdframe.numerics.quadrature import TargetQuadrature
 from ehdframe.numerics.spectral import SpectralMeridian
 
@@ -21,10 +21,10 @@ def test_taylor_rows_equal_the_derivative_recursion():
         bumpy_odd = sum(np.sin(k * a) / k for k in range(1, n // 2))
         for field, parity in ((g.y, "even"), (g.r, "odd"), (bumpy_even, "even"),
                               (bumpy_odd, "odd")):
-            rows = _taylor_rows(quad, sp, parity)
+            rows = taylor_rows(quad, sp, parity)
             targets, points = rows[:2]
             assert targets.size > 2 * (n + 1)
-            plain = _taylor_difference(g, field, parity, targets, quad.offsets[targets, points])
+            plain = taylor_difference(g, field, parity, targets, quad.offsets[targets, points])
             scale = np.abs(quad.offsets[targets, points])
             fast = taylor_differences(rows, field)
             assert rows[4] is not None  # the whole Taylor sum as one matrix at this N
