@@ -165,7 +165,7 @@ class BoundaryOperators(SingleAndDoubleLayers):
         weights = self._quad_geometry[4]
         if self.quadrature.mirrored:
             return mirrored_assembly(self.quadrature.half(parity), list(kernels.values()),
-                                      weights)
+                                     weights)
         interp = self.quadrature.interp_even if parity == "even" else self.quadrature.interp_odd
         stacked = np.empty((weights.shape[0], len(kernels), weights.shape[1]))
         for row, kernel in enumerate(kernels.values()):

@@ -125,7 +125,7 @@ def mirrored_values(quadrature, parity: str, fields: list[np.ndarray]) -> list[n
 
 
 def mirrored_assembly(half: np.ndarray, kernels: list[np.ndarray],
-                       weights: np.ndarray) -> list[np.ndarray]:
+                      weights: np.ndarray) -> list[np.ndarray]:
     """A_k[i, :] = sum_q w_iq k(i, q) interp[i, q, :] with the half tensor of a mirrored rule:
     target m <= N//2 and its mirror N - m (points reversed, result's columns reversed) share
     one product (2 kernels' rows x Q) @ half[m] (an even N's middle target has no partner:
