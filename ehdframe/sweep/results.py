@@ -9,19 +9,39 @@ Column types are inferred from the text (the format is docs/sweeps.md, "results.
 ``true``/``false`` -> bool, integers -> int64, numbers -> float64, anything else -> str
 (object array). An empty cell is a null: NaN in a float column (an integer column with a
 null becomes float64), ``None`` in a bool or text column (then an object array).
+
+:class:`Results` writes the file as a sweep's runs finish (and ``results.parquet`` when
+pyarrow is importable), atomically.
 """
 
 from __future__ import annotations
 
 import csv
+import importlib.util
+import io
+import json
+import logging
+import math
 import re
 from collections.abc import Iterator, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-RESULTS_CSV = "results.csv"
+from ehdframe.io.writer import SUMMARY_KEYS, atomic_write, plain
+
+if TYPE_CHECKING:
+    from ehdframe.sweep.spec import Sweep
+
+log = logging.getLogger("ehdframe.sweep")
+
+RESULTS_CSV, RESULTS_PARQUET = "results.csv", "results.parquet"
+#: status of a point without a result yet (results.csv only)
+PENDING = "pending"
+#: results columns before the varied parameters / after them (then the other summary keys)
+LEAD_COLUMNS = ("index", "run_dir")
+STATUS_COLUMNS = ("status", "message")
 _INT = re.compile(r"[+-]?\d+")
 _BOOLS = {"true": True, "false": False}
 
@@ -109,3 +129,85 @@ def load_results(path: str | Path) -> SweepResults:
     columns = {name: typed_column([row[i] if i < len(row) else "" for row in body])
                for i, name in enumerate(header)}
     return SweepResults(columns, file)
+
+
+# -- writing -------------------------------------------------------------------------------------
+class Results:
+    """One row per point; ``write()`` rewrites results.csv (+ .parquet) atomically."""
+
+    def __init__(self, sweep: Sweep):
+        self.sweep = sweep
+        self.summaries: dict[int, dict | None] = {p.index: None for p in sweep.points}
+
+    def set(self, index: int, summary: dict) -> None:
+        self.summaries[index] = plain(summary)
+
+    def statuses(self) -> dict[int, str]:
+        return {i: (s or {}).get("status") or PENDING for i, s in self.summaries.items()}
+
+    def columns(self) -> list[str]:
+        extra = sorted({k for s in self.summaries.values() if s for k in s}
+                       - set(SUMMARY_KEYS) - set(STATUS_COLUMNS))
+        metrics = [k for k in SUMMARY_KEYS if k not in STATUS_COLUMNS] + extra
+        return [*LEAD_COLUMNS, *self.sweep.parameters, *STATUS_COLUMNS, *metrics]
+
+    def rows(self) -> list[dict]:
+        rows = []
+        for point in self.sweep.points:
+            summary = self.summaries[point.index] or {"status": PENDING}
+            row = {"index": point.index, "run_dir": f"runs/{point.name}"}
+            row |= {p: self.sweep.value(point, p) for p in self.sweep.parameters}
+            row |= {k: summary.get(k) for k in (*STATUS_COLUMNS, *SUMMARY_KEYS)}
+            row |= {k: v for k, v in summary.items() if k not in row}
+            rows.append(row)
+        return rows
+
+    def write(self) -> None:
+        self.sweep.outdir.mkdir(parents=True, exist_ok=True)
+        columns, rows = self.columns(), self.rows()
+        buffer = io.StringIO()
+        writer = csv.writer(buffer, lineterminator="\n")
+        writer.writerow(columns)
+        for row in rows:
+            writer.writerow([_cell(row.get(c)) for c in columns])
+        data = buffer.getvalue().encode("utf-8")
+        atomic_write(self.sweep.outdir / RESULTS_CSV, lambda f: f.write(data))
+        self._write_parquet(columns, rows)
+
+    def _write_parquet(self, columns: list[str], rows: list[dict]) -> None:
+        if importlib.util.find_spec("pyarrow") is None:
+            return
+        try:
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+
+            table = pa.table({c: _arrow_column(pa, [r.get(c) for r in rows]) for c in columns})
+            atomic_write(self.sweep.outdir / RESULTS_PARQUET, lambda f: pq.write_table(table, f))
+        except Exception as exc:  # noqa: BLE001 - the CSV is the primary output
+            log.warning("%s not written: %s: %s", RESULTS_PARQUET, type(exc).__name__, exc)
+
+
+def _cell(value: Any) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value) if math.isfinite(value) else ""
+    if isinstance(value, (dict, list, tuple)):
+        return json.dumps(value, sort_keys=True, separators=(",", ":"))
+    return str(value)
+
+
+def _arrow_column(pa, values: list) -> Any:
+    """A typed pyarrow array: bool, int64, float64 or string (mixed columns as text)."""
+    present = [v for v in values if v is not None]
+    if present and all(isinstance(v, bool) for v in present):
+        return pa.array(values, type=pa.bool_())
+    if present and all(isinstance(v, int) and not isinstance(v, bool) for v in present):
+        return pa.array(values, type=pa.int64())
+    if present and all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                       for v in present):
+        return pa.array([None if v is None else float(v) for v in values], type=pa.float64())
+    return pa.array([None if v is None else (v if isinstance(v, str) else _cell(v))
+                     for v in values], type=pa.string())

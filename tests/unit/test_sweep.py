@@ -11,6 +11,7 @@ import yaml
 
 from ehdframe.commands import sweep as sweep_cmd
 from ehdframe.errors import ConfigError
+from ehdframe.sweep import executors as sweep_executors
 from ehdframe.sweep import runner as sweep_runner
 from ehdframe.sweep.spec import build_sweep, format_value, load_sweep, parse_spec, run_name
 
@@ -154,7 +155,7 @@ def test_cli_errors_exit_2(tmp_path, capsys):
 
 
 def test_dask_missing_falls_back_to_local(tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(sweep_runner, "dask_available", lambda: False)
+    monkeypatch.setattr(sweep_executors, "dask_available", lambda: False)
     assert sweep_runner.choose_executor(None, None)[0] == "local"
     with pytest.raises(ConfigError, match="not installed"):
         sweep_runner.choose_executor("dask", None)
