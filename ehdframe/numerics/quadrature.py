@@ -74,12 +74,8 @@ class _Interpolating:
         ``interp.reshape(-1, N+1).T``: fields @ it is a third of the time of interp @ fields
         (the product's long side is contiguous).  Cached while it holds at most
         FLAT_TRANSPOSED_MAX numbers (it doubles the tensor's memory); None above."""
-        cache = self.__dict__.setdefault("_interp_flat_t", {})
-        if parity not in cache:
-            interp = self.interp_even if parity == "even" else self.interp_odd
-            cache[parity] = (np.ascontiguousarray(interp.reshape(-1, interp.shape[2]).T)
-                             if interp.size <= FLAT_TRANSPOSED_MAX else None)
-        return cache[parity]
+        return self._flat_t("_interp_flat_t", parity, lambda: (
+            self.interp_even if parity == "even" else self.interp_odd))
 
     def half(self, parity: str) -> np.ndarray:
         """(N//2 + 1, Q, N+1): the interpolation of ``parity`` for the targets 0..N//2 only
@@ -94,11 +90,16 @@ class _Interpolating:
         """:meth:`half` as one C-ordered (N+1, (N//2 + 1) Q) matrix (see
         :meth:`interp_flat_t`), cached while it holds at most FLAT_TRANSPOSED_MAX numbers;
         None above."""
-        cache = self.__dict__.setdefault("_half_flat_t", {})
+        return self._flat_t("_half_flat_t", parity, lambda: self.half(parity))
+
+    def _flat_t(self, name: str, parity: str, tensor) -> np.ndarray | None:
+        """``tensor()``.reshape(-1, N+1).T, C-ordered, cached under ``name`` while it holds at
+        most FLAT_TRANSPOSED_MAX numbers (None above)."""
+        cache = self.__dict__.setdefault(name, {})
         if parity not in cache:
-            half = self.half(parity)
-            cache[parity] = (np.ascontiguousarray(half.reshape(-1, half.shape[2]).T)
-                             if half.size <= FLAT_TRANSPOSED_MAX else None)
+            t = tensor()
+            cache[parity] = (np.ascontiguousarray(t.reshape(-1, t.shape[2]).T)
+                             if t.size <= FLAT_TRANSPOSED_MAX else None)
         return cache[parity]
 
 
@@ -129,10 +130,11 @@ def mirrored_assembly(half: np.ndarray, kernels: list[np.ndarray],
     """A_k[i, :] = sum_q w_iq k(i, q) interp[i, q, :] with the half tensor of a mirrored rule:
     target m <= N//2 and its mirror N - m (points reversed, result's columns reversed) share
     one product (2 kernels' rows x Q) @ half[m] (an even N's middle target has no partner:
-    its second rows are zero)."""
+    its second rows are zero and their products unused)."""
     n, k = weights.shape[0] - 1, len(kernels)
     h, partners = n // 2, n - n // 2  # targets h+1..N are the mirrors of m = partners-1..0
-    stacked = np.zeros((h + 1, 2 * k, weights.shape[1]))
+    stacked = np.empty((h + 1, 2 * k, weights.shape[1]))
+    stacked[partners:, k:] = 0.0  # rows of no target (an even N's middle one has no mirror)
     for row, kernel in enumerate(kernels):
         np.multiply(kernel[:h + 1], weights[:h + 1], out=stacked[:, row])
         np.multiply(kernel[:h:-1, ::-1], weights[:h:-1, ::-1], out=stacked[:partners, k + row])

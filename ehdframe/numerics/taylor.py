@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ehdframe.numerics.geometry import Geometry
-
 #: quadrature points closer than TAYLOR_RADIUS / N (in alpha) to their target get y - y0,
 #: r - r0 from a Taylor expansion at the target: plain differences of interpolated values
 #: carry an absolute rounding error ~1e-16 that the double layer's n . (x - x0) / d^2
@@ -21,21 +19,6 @@ from ehdframe.numerics.geometry import Geometry
 #: and order 5)
 TAYLOR_RADIUS = 1.0
 TAYLOR_ORDER = 10
-
-
-def taylor_difference(geometry: Geometry, field: np.ndarray, parity: str,
-                       targets: np.ndarray, offsets: np.ndarray) -> np.ndarray:
-    """f(alpha_i + delta) - f(alpha_i) = sum_k f^(k)(alpha_i) delta^k / k!, k <= TAYLOR_ORDER,
-    for the (target index i, offset delta) pairs given."""
-    sp = geometry.spectral
-    out = np.zeros_like(offsets)
-    deriv, term = field, np.ones_like(offsets)
-    for k in range(1, TAYLOR_ORDER + 1):
-        deriv = (sp.d_even if parity == "even" else sp.d_odd) @ deriv
-        parity = "odd" if parity == "even" else "even"
-        term = term * offsets / k
-        out += deriv[targets] * term
-    return out
 
 
 #: the near pairs' whole Taylor sum is kept as one (pairs x N+1) matrix while it holds at most
@@ -75,7 +58,7 @@ def taylor_rows(quadrature, spectral, parity: str):
 
 def taylor_differences(rows, field: np.ndarray) -> np.ndarray:
     """f(alpha_i + delta) - f(alpha_i) at the near pairs of ``rows`` (:func:`taylor_rows`):
-    sum_k (D^k f)(alpha_i) delta^k / k!, the same sum as :func:`taylor_difference`."""
+    sum_k (D^k f)(alpha_i) delta^k / k!."""
     targets, _, powers, stack, matrix = rows
     if matrix is not None:
         return matrix @ field

@@ -5,9 +5,23 @@ import numpy as np
 
 from ehdframe.numerics.geometry import Geometry
 from ehdframe.numerics.operators import BoundaryOperators
-from ehdframe.numerics.taylor import taylor_difference, taylor_differences, taylor_rows
 from ehdframe.numerics.quadrature import TargetQuadrature
 from ehdframe.numerics.spectral import SpectralMeridian
+from ehdframe.numerics.taylor import TAYLOR_ORDER, taylor_differences, taylor_rows
+
+
+def taylor_difference(geometry, field, parity, targets, offsets):
+    """The recursion the rows replace: f(alpha_i + delta) - f(alpha_i) = sum_k f^(k)(alpha_i)
+    delta^k / k!, k <= TAYLOR_ORDER, for the (target index i, offset delta) pairs given."""
+    sp = geometry.spectral
+    out = np.zeros_like(offsets)
+    deriv, term = field, np.ones_like(offsets)
+    for k in range(1, TAYLOR_ORDER + 1):
+        deriv = (sp.d_even if parity == "even" else sp.d_odd) @ deriv
+        parity = "odd" if parity == "even" else "even"
+        term = term * offsets / k
+        out += deriv[targets] * term
+    return out
 
 
 def test_taylor_rows_equal_the_derivative_recursion():
