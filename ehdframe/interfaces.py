@@ -20,6 +20,7 @@ from pydantic import BaseModel, ConfigDict
 
 if TYPE_CHECKING:  # pragma: no cover
     from ehdframe.numerics.geometry import Geometry
+    from ehdframe.numerics.mirror import StateMirror
     from ehdframe.numerics.operators import BoundaryOperators
 
     #: the boundary operators of one shape, as a discretisation provides them
@@ -88,6 +89,11 @@ class ElectrostaticsModel(Plugin):
     }
     #: False for models that need no field solve at all (``none``)
     needs_field_solve: ClassVar[bool] = True
+    #: the sign each state field takes under the reflection of the interface in its equatorial
+    #: plane with the applied field reversed: -1 for fields odd in the field (potentials,
+    #: charges), +1 for even ones (a pore density).  A model that leaves a state field out
+    #: makes no claim, and the Jacobian then does not use the mirror (ehdframe.jacobian).
+    mirror_signs: ClassVar[dict[str, int]] = {}
     #: E(t)/E_0 of the applied field at the current evaluation (the simulation sets it from
     #: the run's :class:`Waveform` before :meth:`evaluate`); the model applies the potential
     #: phi_inf = -E(t) y, so its fields scale with it and the Maxwell traction with E(t)^2
@@ -338,6 +344,13 @@ class Discretisation(Plugin):
     def frozen_modes(self) -> tuple[np.ndarray, np.ndarray] | None:
         """(frozen, free) projectors on the shape unknowns when the filter removes modes
         entirely (they keep their initial values; the steady solver pins them), else None."""
+        return None
+
+    def mirror(self, electric_signs: tuple[int, ...]) -> StateMirror | None:
+        """The reflection of the state in the interface's equatorial plane
+        (:class:`~ehdframe.numerics.mirror.StateMirror`), the electric state's fields taking
+        the signs ``electric_signs``; None (the default) when the discretisation knows none.
+        The Jacobian then computes every column."""
         return None
 
 

@@ -18,24 +18,44 @@ current shape's electric solution and Stokes operators instead (``resolve_electr
 Stokes operators also where the flow on a new shape needs a solve (a vesicle's tension
 system, the double layer at viscosity ratio != 1).  The rows of the electric unknowns carry
 the electrostatics model's transport term (the membrane's motion relative to the nodes).
-Implicit integrators use the Jacobian only to converge their Newton iterations; the accuracy
-of the solution does not depend on it.
+At a state symmetric about the interface's equatorial plane (``mirror``, a
+:class:`~ehdframe.numerics.mirror.StateMirror`) only one column of each mirror pair is computed
+and the other is its reflection, half the cost.  The state is first made exactly symmetric (it
+is to ~1e-9 in a run of a symmetric scene), and the mirror is used only if the right-hand side
+is symmetric there too, which a field, flow or reference shape that breaks the symmetry would
+not be.  Implicit integrators use the Jacobian only to converge their Newton iterations; the
+accuracy of the solution does not depend on it.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+#: largest asymmetry max |M x - x| / max(1, max |x|) of a state whose Jacobian is mirrored
+#: (a symmetric scene's run keeps it near 1e-9: the integrator's rounding)
+MIRROR_STATE_TOL = 1e-7
+#: largest asymmetry of the right-hand side at the symmetrized state, relative to the
+#: Jacobian's row-sum norm times max(1, max |x|) (rounding gives ~1e-16 there)
+MIRROR_RATE_TOL = 1e-10
+
 
 def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: bool = True,
-                         resolve_flow: bool = False) -> np.ndarray:
+                         resolve_flow: bool = False, mirror=None) -> np.ndarray:
     """d(rate)/d(state) of ``sim`` (a :class:`ehdframe.simulation.Simulation`) at ``state``, by
     forward differences (relative step 1e-7): each shape column re-solves the electric problem
     on its perturbed shape (with ``resolve_electric=False`` it keeps the current shape's
     electric solution and traction) and takes the flow with the current shape's Stokes
     operators (with ``resolve_flow=True`` with its perturbed shape's), each electric column on
-    the current shape; both include the electrostatics model's transport term."""
+    the current shape; both include the electrostatics model's transport term.  With a
+    ``mirror`` and a symmetric state, at the symmetrized state from half the columns."""
     c = sim.components
+    if mirror is not None and not sim.frozen:
+        if mirror.asymmetry(state) <= MIRROR_STATE_TOL * max(1.0, np.abs(state).max()):
+            state = mirror.symmetrize(state)
+        else:
+            mirror = None
+    else:
+        mirror = None
     sim._set_field(t)
     geometry, electric = sim.unpack(state)
     operators = sim._operators(geometry)
@@ -55,7 +75,8 @@ def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: boo
     # the electric columns keep the shape: its traction is computed once
     traction = c.scene.interface_traction(geometry)[:2]
     base = sim._frozen_flow_rate(geometry, operators, electric, es, traction)
-    for j in range(state.size):
+
+    def column(j: int) -> np.ndarray:
         step = 1e-7 * max(1.0, abs(state[j]))
         trial = state.copy()
         trial[j] += step
@@ -76,5 +97,17 @@ def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: boo
             e_j = trial[n_shape:].reshape(electric.shape)
             es_j = c.electrostatics.evaluate(geometry, operators, e_j)
             rate = sim._frozen_flow_rate(geometry, operators, e_j, es_j, traction)
-        jac[:, j] = (rate - base) / step
+        return (rate - base) / step
+
+    done = np.arange(state.size) if mirror is None else mirror.independent
+    for j in done:
+        jac[:, j] = column(j)
+    if mirror is None:
+        return jac
+    scale = 2.0 * np.abs(jac).sum(axis=1).max() * max(1.0, np.abs(state).max())
+    if mirror.rate_asymmetry(base) <= MIRROR_RATE_TOL * scale:
+        mirror.fill(jac)
+    else:  # the right-hand side breaks the symmetry: compute the other half too
+        for j in np.setdiff1d(np.arange(state.size), done):
+            jac[:, j] = column(j)
     return jac

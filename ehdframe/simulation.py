@@ -10,6 +10,7 @@ Stokes solver -> node velocity (filtered once) / t_H.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -234,7 +235,22 @@ class Simulation:
         return frozen_flow_jacobian(
             self, t, state,
             resolve_electric=electric == "resolve" or (electric == "auto" and small),
-            resolve_flow=flow == "resolve" or (flow == "auto" and small and cheap_flow))
+            resolve_flow=flow == "resolve" or (flow == "auto" and small and cheap_flow),
+            mirror=self.state_mirror)
+
+    @cached_property
+    def state_mirror(self):
+        """The reflection of the state in the interface's equatorial plane
+        (:class:`~ehdframe.numerics.mirror.StateMirror`) for the Jacobian, or None: with
+        ``numerics.jacobian_mirror: false``, or when the discretisation or the electrostatics
+        model does not define it."""
+        if not getattr(self.cfg.numerics, "jacobian_mirror", True):
+            return None
+        model = self.components.electrostatics
+        signs = [model.mirror_signs.get(name) for name in model.state_names]
+        if None in signs:
+            return None
+        return self.discretisation.mirror(tuple(signs))
 
 
 def run_simulation(cfg, components, resolved: dict, outdir, quiet: bool = False,

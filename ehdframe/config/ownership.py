@@ -31,7 +31,7 @@ CORE_KEYS: dict[str, tuple[str, ...]] = {
     "geometry": ("initial", "aspect", "reference", "reduced_volume"),
     "numerics": ("preset", "preset_applied", "jacobian", "jacobian_refresh",
                  "jacobian_shape_electric",
-                 "jacobian_shape_flow", "jacobian_resolve_max_n"),
+                 "jacobian_shape_flow", "jacobian_resolve_max_n", "jacobian_mirror"),
     "field": ("waveform",),  # its kind and params are checked by the waveform slot
 }
 

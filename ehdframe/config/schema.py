@@ -311,6 +311,12 @@ class NumericsConfig(Section):
         "jacobian_shape_flow: auto re-solve the electric problem and the flow in the "
         "Jacobian's shape columns.", "1 <= jacobian_resolve_max_n <= 4096",
         ge=1, le=4096)
+    jacobian_mirror: bool = spec(
+        True, "Frozen Jacobian at a state symmetric about the interface's equatorial plane: "
+        "compute the columns of one half of the nodes and mirror them onto the other half "
+        "(true: when the discretisation and the electrostatics model define the reflection, "
+        "the state is symmetric to 1e-7 and the right-hand side is symmetric there; about "
+        "half the columns' cost), or compute every column (false).", "true, false")
 
 
 class OutputConfig(Section):

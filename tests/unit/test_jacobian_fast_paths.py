@@ -112,7 +112,10 @@ def test_jacobian_carries_the_transport_of_the_electric_state():
         data = {"scene": "vesicle", "geometry": {"n": 12, "initial": "spheroid",
                                                  "reduced_volume": 0.99},
                 "field": {"model": "sem", "ca": 1.0, "sigma_r": 0.1, "c_m": 1.0},
-                "numerics": {"jacobian_shape_flow": flow}, "output": {"every": 1.0}}
+                # every column computed (the mirror evaluates at the state symmetrized, which
+                # moves the columns by the state's asymmetry, test_jacobian_mirror.py)
+                "numerics": {"jacobian_shape_flow": flow, "jacobian_mirror": False},
+                "output": {"every": 1.0}}
         cfg = validate_config(data)
         sim = Simulation(cfg, resolve(cfg)[0])
         # charge the membrane, move it along the nodes

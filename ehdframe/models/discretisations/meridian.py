@@ -16,6 +16,7 @@ import numpy as np
 
 from ehdframe.interfaces import Discretisation
 from ehdframe.numerics.geometry import Geometry, initial_shape
+from ehdframe.numerics.mirror import StateMirror
 
 
 class MeridianDiscretisation(Discretisation):
@@ -68,6 +69,18 @@ class MeridianDiscretisation(Discretisation):
         r[1:-1] = state[n1:2 * n1 - 2]
         electric = state[2 * n1 - 2:].reshape(self.n_electric, n1)
         return Geometry(self.meridian, state[:n1], r), electric
+
+    def mirror(self, electric_signs) -> StateMirror:
+        """Node i <-> node N - i (alpha -> pi - alpha): y changes sign about the plane of the
+        reflection, r keeps it, electric field k takes ``electric_signs[k]``."""
+        n1 = self.n_nodes
+        nodes = np.arange(n1)[::-1]
+        perm = [nodes, n1 + nodes[2:]] + [2 * n1 - 2 + k * n1 + nodes
+                                          for k in range(self.n_electric)]
+        sign = [-np.ones(n1), np.ones(n1 - 2)] + [np.full(n1, float(s)) for s in electric_signs]
+        axial = np.zeros(self.state_size)
+        axial[:n1] = 1.0
+        return StateMirror(np.concatenate(perm), np.concatenate(sign), axial)
 
     def shape_rate(self, v_y, v_r) -> np.ndarray:
         return np.concatenate([v_y, v_r[1:-1]])

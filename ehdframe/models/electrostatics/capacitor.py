@@ -41,6 +41,7 @@ class Capacitor(ElectrostaticsModel):
     description = "Capacitor membrane model with fluid displacement currents (BEM-CM)."
     Params = CapacitorParams
     state_names = ("phi_m", "charge")
+    mirror_signs = {"phi_m": -1, "charge": -1}
     snapshot_fields = {"charge": "interfacial free charge q = E_n,out - eps_r E_n,in, "
                                  "eps_e eps0 E_0"}
 

@@ -73,6 +73,8 @@ class Electroporation(Capacitor):
                    "(1999): pore density per node, conductance rising with it.")
     Params = ElectroporationParams
     state_names = ("phi_m", "charge", "pore_density")
+    #: the pores open with phi_m^2: their density is even in the field
+    mirror_signs = {"phi_m": -1, "charge": -1, "pore_density": 1}
     snapshot_fields = {**Capacitor.snapshot_fields,
                        "pore_density": "pore density N / N_0 (N_0 = field.params.n0, m^-2)"}
 

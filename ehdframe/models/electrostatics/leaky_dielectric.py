@@ -41,6 +41,8 @@ class LeakyDielectric(ElectrostaticsModel):
     snapshot_fields = {"charge": "interfacial free charge q = E_n,out - eps_r E_n,in, "
                                  "eps_e eps0 E_0"}
 
+    mirror_signs = {"charge": -1}
+
     @property
     def state_names(self) -> tuple[str, ...]:
         return ("charge",) if self.params.charge_relaxation else ()

@@ -23,6 +23,7 @@ class Sem(ElectrostaticsModel):
     description = "Simplified electrostatic model: capacitor membrane, no fluid displacement currents."
     Params = MembraneModelParams
     state_names = ("phi_m",)
+    mirror_signs = {"phi_m": -1}
 
     def initial_state(self, geometry) -> np.ndarray:
         return np.zeros((1, geometry.n + 1))
