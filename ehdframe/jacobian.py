@@ -31,8 +31,9 @@ from __future__ import annotations
 
 import numpy as np
 
-#: largest asymmetry max |M x - x| / max(1, max |x|) of a state whose Jacobian is mirrored
-#: (a symmetric scene's run keeps it near 1e-9: the integrator's rounding)
+#: largest asymmetry of a state whose Jacobian is mirrored, |M x - x| relative to each entry's
+#: size (StateMirror.asymmetry; a symmetric scene's run keeps it near 1e-9: the integrator's
+#: rounding)
 MIRROR_STATE_TOL = 1e-7
 #: largest asymmetry of the right-hand side at the symmetrized state, relative to the
 #: Jacobian's row-sum norm times max(1, max |x|) (rounding gives ~1e-16 there)
@@ -50,7 +51,7 @@ def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: boo
     ``mirror`` and a symmetric state, at the symmetrized state from half the columns."""
     c = sim.components
     if mirror is not None and not sim.frozen:
-        if mirror.asymmetry(state) <= MIRROR_STATE_TOL * max(1.0, np.abs(state).max()):
+        if mirror.asymmetry(state) <= MIRROR_STATE_TOL:
             state = mirror.symmetrize(state)
         else:
             mirror = None

@@ -45,8 +45,10 @@ class StateMirror:
         return float(np.abs(self.sign * rate[self.perm] - rate).max(initial=0.0))
 
     def asymmetry(self, state: np.ndarray) -> float:
-        """max |M x - x|."""
-        return float(np.abs(self.apply(state) - state).max(initial=0.0))
+        """max over entries of |M x - x| / max(1, |x|, |x[perm]|): the state's asymmetry,
+        relative to each entry's size (a state's blocks differ in scale)."""
+        size = np.maximum(1.0, np.maximum(np.abs(state), np.abs(state[self.perm])))
+        return float((np.abs(self.apply(state) - state) / size).max(initial=0.0))
 
     def symmetrize(self, state: np.ndarray) -> np.ndarray:
         """(x + M x) / 2, a mirror-symmetric state (M keeps the mean of the axial

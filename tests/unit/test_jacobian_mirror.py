@@ -71,7 +71,11 @@ def test_state_mirror_rules():
     mirror = StateMirror(perm, sign, axial)
     x = np.array([2.0, 1.5, 0.1, -0.7, 3.0])
     s = mirror.symmetrize(x)
-    assert mirror.asymmetry(s) < 1e-15 and mirror.asymmetry(x) > 0.1
+    assert mirror.asymmetry(s) < 1e-15 and mirror.asymmetry(x) > 0.05
+    # relative to each entry's own size: a large entry elsewhere does not hide the asymmetry
+    big = x.copy()
+    big[4] = 1e6
+    assert mirror.asymmetry(big) == mirror.asymmetry(x)
     assert np.allclose(mirror.apply(mirror.apply(x)), x)
     # a matrix that commutes with P is recovered from its independent columns
     p = sign[:, None] * np.eye(5)[perm]
