@@ -62,10 +62,12 @@ def run(config: Any, output_dir: str | os.PathLike | None = None, overrides: Any
     """Run ``config`` (a YAML path or a mapping) with ``overrides`` (a mapping of dotted keys
     to values, or a list of ``key.path=value`` strings as for ``--set``); ``output_dir``:
     also write a run directory there (None: nothing is written)."""
+    from ehdframe.blas import warn_threads_once
     from ehdframe.config import resolve
     from ehdframe.runner import run_simulation
     from ehdframe.timeloop.observers import Recorder
 
+    warn_threads_once()
     cfg = _config(config, overrides)
     if output_dir is not None:
         cfg = cfg.model_copy(update={"output": cfg.output.model_copy(

@@ -79,6 +79,16 @@ def _tool(path: str):
     return module
 
 
+def test_generated_performance_section_is_current():
+    """The generated section of docs/performance.md matches benchmarks/results/perf_*.json and
+    blas_threads.json."""
+    report = _tool("benchmarks/perf_report.py")
+    text = report.DOC.read_text(encoding="utf-8")
+    assert report.START in text
+    assert report.rendered(text) == text, (
+        "docs/performance.md is stale: run python benchmarks/perf_report.py")
+
+
 @pytest.mark.parametrize("script", ["docs/examples/run_times.py", "tools/stress_map.py"])
 def test_generated_run_tables_are_current(script):
     """The run-times table of docs/performance.md and the stress map of docs/stability.md match
