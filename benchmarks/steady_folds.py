@@ -16,11 +16,14 @@ import json
 import time
 from pathlib import Path
 
-import numpy as np
+from ehdframe.blas import limit_blas_threads
 
-from ehdframe.config import resolve, validate_config
-from ehdframe.simulation import Simulation
-from ehdframe.steady_branch import steady_branch
+limit_blas_threads()  # before numpy loads (as the command line does)
+import numpy as np  # noqa: E402
+
+from ehdframe.config import resolve, validate_config  # noqa: E402
+from ehdframe.simulation import Simulation  # noqa: E402
+from ehdframe.steady_branch import steady_branch  # noqa: E402
 
 REFDATA = Path(__file__).resolve().parents[1] / "tests" / "data" / "drop_extensional_steady.npz"
 

@@ -31,14 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-#: largest asymmetry of a state whose Jacobian is mirrored, |M x - x| relative to each entry's
-#: size (StateMirror.asymmetry; a symmetric scene's run keeps it near 1e-9: the integrator's
-#: rounding)
-MIRROR_STATE_TOL = 1e-7
-#: largest asymmetry of the right-hand side at the symmetrized state, relative to the
-#: Jacobian's row-sum norm times max(1, max |x|) (rounding gives ~1e-16 there)
-MIRROR_RATE_TOL = 1e-10
-
+from ehdframe.numerics.mirror import jacobian_columns, symmetric_point
 
 def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: bool = True,
                          resolve_flow: bool = False, mirror=None) -> np.ndarray:
@@ -50,20 +43,14 @@ def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: boo
     the current shape; both include the electrostatics model's transport term.  With a
     ``mirror`` and a symmetric state, at the symmetrized state from half the columns."""
     c = sim.components
-    if mirror is not None and not sim.frozen:
-        if mirror.asymmetry(state) <= MIRROR_STATE_TOL:
-            state = mirror.symmetrize(state)
-        else:
-            mirror = None
-    else:
-        mirror = None
+    state, mirror = symmetric_point(None if sim.frozen else mirror, state)
     sim._set_field(t)
     geometry, electric = sim.unpack(state)
     operators = sim._operators(geometry)
     es = c.electrostatics.evaluate(geometry, operators, electric)
     n_shape = sim.discretisation.shape_size
-    jac = np.zeros((state.size, state.size))
     if sim.frozen:  # only the electric relaxation moves
+        jac = np.zeros((state.size, state.size))
         base = es.dstate_dt.ravel()
         for j in range(n_shape, state.size):
             step = 1e-7 * max(1.0, abs(state[j]))
@@ -100,15 +87,4 @@ def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: boo
             rate = sim._frozen_flow_rate(geometry, operators, e_j, es_j, traction)
         return (rate - base) / step
 
-    done = np.arange(state.size) if mirror is None else mirror.independent
-    for j in done:
-        jac[:, j] = column(j)
-    if mirror is None:
-        return jac
-    scale = 2.0 * np.abs(jac).sum(axis=1).max() * max(1.0, np.abs(state).max())
-    if mirror.rate_asymmetry(base) <= MIRROR_RATE_TOL * scale:
-        mirror.fill(jac)
-    else:  # the right-hand side breaks the symmetry: compute the other half too
-        for j in np.setdiff1d(np.arange(state.size), done):
-            jac[:, j] = column(j)
-    return jac
+    return jacobian_columns(column, state, base, mirror)

@@ -22,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import null_space
 
+from ehdframe.numerics.mirror import jacobian_columns, symmetric_point
 from ehdframe.steady import frame_rate
 
 #: continuation parameters: dotted config key -> (component holding it, its Params field)
@@ -79,22 +80,26 @@ class SteadySystem:
     def jacobian(self, state: np.ndarray, base: np.ndarray | None = None,
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Forward-difference Jacobians at ``state``: (G_x, A, G) with A = d(frame rate)/dx
-        (one right-hand side per unknown)."""
+        (one right-hand side per unknown; at a mirror-symmetric state one per mirror pair at
+        the state made exactly symmetric, ehdframe.numerics.mirror) and G at ``state``."""
         rate0 = self.rate(state)
         g0 = self.residual_from_rate(state, rate0)
-        g_x = np.empty((g0.size, state.size))
-        a = np.empty((rate0.size, state.size))
-        for j in range(state.size):
-            h = FD_STEP * max(1.0, abs(state[j]))
-            moved = state.copy()
-            moved[j] += h
-            rate = self.rate(moved)
-            a[:, j] = (rate - rate0) / h
-            g_x[:, j] = (self.residual_from_rate(moved, rate) - g0) / h
-        return g_x, a, g0
+        point, mirror = symmetric_point(self.sim.state_mirror, state)
+        base = rate0 if mirror is None else self.rate(point)
 
-    def constrained_basis(self, state: np.ndarray) -> np.ndarray:
-        """Orthonormal basis Q of T (null space of the constraint rows' Jacobian)."""
+        def column(j: int) -> np.ndarray:
+            h = FD_STEP * max(1.0, abs(point[j]))
+            moved = point.copy()
+            moved[j] += h
+            return (self.rate(moved) - base) / h
+
+        a = jacobian_columns(column, point, base, mirror)
+        rows = a if self.projectors is None else np.vstack(
+            [self.projectors[1] @ a[self.shape], a[self.electric]])
+        return np.vstack([rows, self.constraint_jacobian(state)]), a, g0
+
+    def constraint_jacobian(self, state: np.ndarray) -> np.ndarray:
+        """Forward differences of the constraint rows (geometry only: no right-hand side)."""
         c0 = self.constraints(state)
         rows = np.empty((c0.size, state.size))
         for j in range(state.size):
@@ -102,6 +107,11 @@ class SteadySystem:
             moved = state.copy()
             moved[j] += h
             rows[:, j] = (self.constraints(moved) - c0) / h
+        return rows
+
+    def constrained_basis(self, state: np.ndarray) -> np.ndarray:
+        """Orthonormal basis Q of T (null space of the constraint rows' Jacobian)."""
+        rows = self.constraint_jacobian(state)
         if self.projectors is None:  # no filter: remove the grid-scale (Nyquist) modes
             rows = np.vstack([rows, self.grid_modes(state.size)])
         return null_space(rows, rcond=1e-9)

@@ -146,3 +146,31 @@ def test_no_mirror_without_signs_or_when_off():
     sim = _simulation(CAPSULE)
     sim.components.electrostatics.mirror_signs = {"phi_m": -1}  # "charge" left out
     assert sim.state_mirror is None
+
+
+def test_steady_system_jacobian_mirrored():
+    """The steady solver's Jacobians (a drop at lambda = 5 in extensional flow, at its steady
+    state): mirrored equal every column's to the finite differences' accuracy, with fewer
+    right-hand sides; the residual is the one at the state given."""
+    from ehdframe.steady import solve_steady
+    from ehdframe.steady_system import SteadySystem
+
+    def system(mirror):
+        data = {"scene": "drop", "geometry": {"n": 12}, "fluid": {"viscosity_ratio": 5.0},
+                "field": {"model": "none"}, "flow": {"imposed": "extensional", "ca": 0.08},
+                "numerics": {"filter": False, "jacobian_mirror": mirror}}
+        sim = _simulation({k: v for k, v in data.items() if k != "numerics"},
+                          **data["numerics"])
+        return sim, SteadySystem(sim, sim.initial_state())
+
+    sim, mirrored = system(True)
+    state = solve_steady(sim).state
+    assert sim.state_mirror.asymmetry(state) < 1e-10
+    g_x, a, g = mirrored.jacobian(state)
+    evaluations = mirrored.evaluations
+    _, full = system(False)
+    g_x_full, a_full, g_full = full.jacobian(state)
+    assert evaluations < 0.7 * full.evaluations
+    assert np.array_equal(g, g_full)
+    assert np.abs(a - a_full).max() < 1e-5 * np.abs(a_full).max()
+    assert np.abs(g_x - g_x_full).max() < 1e-5 * np.abs(g_x_full).max()

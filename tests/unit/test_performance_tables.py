@@ -63,7 +63,8 @@ def test_benchmark_scripts_run_single_threaded_blas():
 
     env = {k: v for k, v in os.environ.items()
            if k not in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")}
-    for script in ("benchmarks/time_vs_error.py", "tools/paper_euler_dt.py"):
+    for script in ("benchmarks/time_vs_error.py", "tools/paper_euler_dt.py",
+                   "benchmarks/steady_folds.py"):
         code = ("import os, runpy, sys; runpy.run_path(sys.argv[1], run_name='imported'); "
                 "print(os.environ.get('OPENBLAS_NUM_THREADS'), 'numpy' in sys.modules)")
         out = subprocess.run([sys.executable, "-c", code, str(ROOT / script)], env=env,
