@@ -1,8 +1,8 @@
 """Direct steady-state solver: the t = infinity shape as a root of the right-hand side.
 
 F(state) = d(state)/dt = 0 (zero interface velocity and a stationary electric state) is solved
-by a trust-region Gauss–Newton method (scipy.optimize.least_squares, finite-difference
-Jacobian) with two constraints for the two null directions of F: the volume (the integral of
+by a trust-region Gauss–Newton method (scipy.optimize.least_squares, with the
+finite-difference Jacobian of ``ehdframe.steady_system.SteadySystem``) with two constraints for the two null directions of F: the volume (the integral of
 u . n vanishes identically, so any uniformly dilated stationary shape is stationary too) is
 held at the initial volume, and the centroid is pinned (translations along the axis).  The
 rate is taken in the frame of the interface, the node velocity less the centroid velocity
@@ -81,39 +81,26 @@ def solve_steady(sim: Simulation, state0: np.ndarray | None = None,
     cannot make it run for minutes.  ``success`` means least_squares converged *and*
     max |rate| <= ``residual_tol`` at the solution, the rate in the interface's frame
     (see frame_rate; the centroid velocity is returned as ``translation``)."""
+    from ehdframe.steady_system import SteadySystem
+
     state0 = sim.initial_state() if state0 is None else state0
-    count = [0]
-    volume0 = sim.initial.volume
-    disc = sim.discretisation
-    shape = disc.shape_slice
-    # a filter that removes modes freezes them (they keep their start values); every other
-    # mode must have zero *unfiltered* velocity (the filtered rate sigma_k v_k would leave the
-    # modes with small sigma_k almost undetermined)
-    projectors = disc.frozen_modes()
-    start = state0.copy()
-
-    def residual(state):
-        count[0] += 1
-        rate, _ = frame_rate(sim, state, sim.evaluate(state, filtered=False).rate)
-        geometry, _ = sim.unpack(state)
-        extra = [geometry.centroid_y, geometry.volume / volume0 - 1.0]
-        if projectors is not None:
-            frozen, free = projectors
-            rate = np.concatenate([free @ rate[shape], rate[disc.electric_slice]])
-            extra = np.concatenate([extra, frozen @ (state[shape] - start[shape])])
-        return np.append(rate, extra)
-
-    # an iteration costs one evaluation plus one per unknown (the finite-difference Jacobian)
+    # the rows: the unfiltered frame rate's free modes, the centroid, the volume and the frozen
+    # modes pinned at their start values (the filtered rate sigma_k v_k would leave the modes
+    # with small sigma_k almost undetermined)
+    system = SteadySystem(sim, state0)
+    # an iteration costs one evaluation plus the Jacobian's (one per unknown, about half at a
+    # mirror-symmetric state; SteadySystem.jacobian)
     per_iteration = state0.size + 1
     state, res, converged = state0, np.inf, False
     for _ in range(RESTARTS + 1):
-        left = (max_evaluations - count[0]) // per_iteration
+        left = (max_evaluations - system.evaluations) // per_iteration
         if left < 1:
             break
         # a restart resets the trust region and the Jacobian scaling: on ill-conditioned
         # branches (pointed tips) the first run can stop on a small step short of the root
-        sol = least_squares(residual, state, xtol=tol, ftol=tol, gtol=tol, method="trf",
-                            x_scale="jac", max_nfev=left)
+        sol = least_squares(system.residual, state, jac=lambda x: system.jacobian(x)[0],
+                            xtol=tol, ftol=tol, gtol=tol, method="trf", x_scale="jac",
+                            max_nfev=left)
         new_res = float(np.abs(frame_rate(sim, sol.x, sim.rhs(0.0, sol.x))[0]).max())
         if new_res >= res:
             break
@@ -122,7 +109,7 @@ def solve_steady(sim: Simulation, state0: np.ndarray | None = None,
             break
     geometry, _ = sim.unpack(state)
     translation = centroid_velocity(sim, state, sim.rhs(0.0, state))
-    return SteadyResult(state, res, bool(converged and res <= residual_tol), count[0],
+    return SteadyResult(state, res, bool(converged and res <= residual_tol), system.evaluations,
                         geometry.deformation, translation)
 
 
