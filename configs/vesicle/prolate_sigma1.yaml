@@ -4,7 +4,7 @@
 # v = 0.95 vesicle into a more elongated prolate shape than its rest shape (DC limit of
 # Vlahovska, Gracia, Aranda-Espinoza & Dimova, Biophys. J. 96, 4789, 2009: prolate whatever
 # sigma_r once charged).  Ca = a^3 eps_e eps0 E0^2 / kappa; bending modulus kappa = 1 (the scene's
-# own Helfrich bending); t_h = (mu a^3/kappa)/t_e = 1.  Measured with this file (N = 32, 33 s):
+# own Helfrich bending); t_h = (mu a^3/kappa)/t_e = 1.  Measured with this file (N = 32):
 # DD 0.2253 (spheroid) -> 0.2208 (t = 0.29) -> 0.221422 at the charged steady state (rest shape
 # 0.219828), tension -5.18 -> -1.282, area/volume excursions 1.9e-8, 2.2e-8.  The steady state does not depend on sigma_r or on the
 # membrane model; squaring_sigma0.1.yaml is the same vesicle with sigma_r = 0.1.

@@ -5,7 +5,7 @@
 # volume radius a, time mu a^3/kappa (t_h = 1).  Expected (tests/validation/test_vesicle.py,
 # independent energy minimisation): E/(8 pi kappa) = 1.1896441, uniform tension -4.75908 kappa/a^2,
 # DD = 0.318756.  Measured with this file: E/(8 pi) = 1.1896440, tension -4.75907 (uniform to
-# 1e-8), DD = 0.318754; largest area/volume excursions 7e-9 / 8e-9 (8.7 s).
+# 1e-8), DD = 0.318754; largest area/volume excursions 7e-9 / 8e-9 (run time: docs/performance.md).
 scene: vesicle
 geometry: {n: 32, initial: spheroid, reduced_volume: 0.9}
 fluid: {viscosity_ratio: 1.0, t_h: 1.0}

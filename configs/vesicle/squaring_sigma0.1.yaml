@@ -5,7 +5,7 @@
 # Salipante & Vlahovska, Soft Matter 10, 3386, 2014), it turns oblate, and once charged it
 # returns to the prolate steady state of prolate_sigma1.yaml (a prolate-oblate-prolate
 # transition).  Ca = a^3 eps_e eps0 E0^2 / kappa, kappa = 1, t_h = 1.  Measured with this file
-# (N = 32, 62 s): oblate from t = 0.57 to 49.6, DD_min = -0.2385 at t = 0.73, final DD = 0.221422
+# (N = 32): oblate from t = 0.57 to 49.6, DD_min = -0.2385 at t = 0.73, final DD = 0.221422
 # and tension -1.281 (prolate_sigma1.yaml: 0.221422, -1.282); area/volume excursions 1.9e-7,
 # 1.0e-7 (during the flips).  N = 24 (tests/validation/test_vesicle.py): pole curvature < 0
 # from t ~ 0.55, the same DD_min, back to prolate at t ~ 45 (the flip leaves an unstable oblate
