@@ -1,7 +1,7 @@
 """Single-threaded BLAS for the command line (the library leaves the user's process alone).
 
-The dense matrices here are small ((N+1) to 4(N+1) square): BLAS threads do not pay.  On this
-project's 2-core machine, idle, the default OpenBLAS threads made one right-hand side of the
+The dense matrices here are small ((N+1) to 4(N+1) square): BLAS threads do not pay.  On an idle
+2-core machine the default OpenBLAS threads made one right-hand side of the
 canonical capsule at N = 32 about 8x slower and a Jacobian about 14x slower than one thread
 (benchmarks/blas_threads.py, table in docs/performance.md).  ``ehdframe`` commands call
 :func:`limit_blas_threads` before numpy is imported; ``ehdframe.run`` in a process without the

@@ -85,15 +85,15 @@ class SteadySystem:
         rate0 = self.rate(state)
         g0 = self.residual_from_rate(state, rate0)
         point, mirror = symmetric_point(self.sim.state_mirror, state)
-        base = rate0 if mirror is None else self.rate(point)
+        rate_at_point = rate0 if mirror is None else self.rate(point)
 
         def column(j: int) -> np.ndarray:
             h = FD_STEP * max(1.0, abs(point[j]))
             moved = point.copy()
             moved[j] += h
-            return (self.rate(moved) - base) / h
+            return (self.rate(moved) - rate_at_point) / h
 
-        a = jacobian_columns(column, point, base, mirror)
+        a = jacobian_columns(column, point, rate_at_point, mirror)
         rows = a if self.projectors is None else np.vstack(
             [self.projectors[1] @ a[self.shape], a[self.electric]])
         return np.vstack([rows, self.constraint_jacobian(state)]), a, g0
