@@ -33,6 +33,7 @@ import numpy as np
 
 from ehdframe.numerics.mirror import jacobian_columns, symmetric_point
 
+
 def frozen_flow_jacobian(sim, t: float, state: np.ndarray, resolve_electric: bool = True,
                          resolve_flow: bool = False, mirror=None) -> np.ndarray:
     """d(rate)/d(state) of ``sim`` (a :class:`ehdframe.simulation.Simulation`) at ``state``, by

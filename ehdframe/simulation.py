@@ -244,7 +244,7 @@ class Simulation:
         (:class:`~ehdframe.numerics.mirror.StateMirror`) for the Jacobian, or None: with
         ``numerics.jacobian_mirror: false``, or when the discretisation or the electrostatics
         model does not define it."""
-        if not getattr(self.cfg.numerics, "jacobian_mirror", True):
+        if not self.cfg.numerics.jacobian_mirror:
             return None
         model = self.components.electrostatics
         signs = [model.mirror_signs.get(name) for name in model.state_names]

@@ -2,7 +2,8 @@
 
 F(state) = d(state)/dt = 0 (zero interface velocity and a stationary electric state) is solved
 by a trust-region Gauss–Newton method (scipy.optimize.least_squares, with the
-finite-difference Jacobian of ``ehdframe.steady_system.SteadySystem``) with two constraints for the two null directions of F: the volume (the integral of
+finite-difference Jacobian of ``ehdframe.steady_system.SteadySystem``) with two constraints
+for the two null directions of F: the volume (the integral of
 u . n vanishes identically, so any uniformly dilated stationary shape is stationary too) is
 held at the initial volume, and the centroid is pinned (translations along the axis).  The
 rate is taken in the frame of the interface, the node velocity less the centroid velocity
@@ -98,7 +99,7 @@ def solve_steady(sim: Simulation, state0: np.ndarray | None = None,
             break
         # a restart resets the trust region and the Jacobian scaling: on ill-conditioned
         # branches (pointed tips) the first run can stop on a small step short of the root
-        sol = least_squares(system.residual, state, jac=lambda x: system.jacobian(x)[0],
+        sol = least_squares(system.residual, state, jac=lambda x: system.jacobian(x, residual=False)[0],
                             xtol=tol, ftol=tol, gtol=tol, method="trf", x_scale="jac",
                             max_nfev=left)
         new_res = float(np.abs(frame_rate(sim, sol.x, sim.rhs(0.0, sol.x))[0]).max())

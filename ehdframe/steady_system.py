@@ -77,15 +77,19 @@ class SteadySystem:
         """G(x): free-mode frame rate, then the constraints."""
         return self.residual_from_rate(state, self.rate(state))
 
-    def jacobian(self, state: np.ndarray, base: np.ndarray | None = None,
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def jacobian(self, state: np.ndarray, residual: bool = True,
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
         """Forward-difference Jacobians at ``state``: (G_x, A, G) with A = d(frame rate)/dx
         (one right-hand side per unknown; at a mirror-symmetric state one per mirror pair at
-        the state made exactly symmetric, ehdframe.numerics.mirror) and G at ``state``."""
-        rate0 = self.rate(state)
-        g0 = self.residual_from_rate(state, rate0)
+        the state made exactly symmetric, ehdframe.numerics.mirror) and G at ``state``
+        (None with ``residual=False``: a caller that has it saves the mirrored Jacobian a
+        right-hand side)."""
         point, mirror = symmetric_point(self.sim.state_mirror, state)
-        rate_at_point = rate0 if mirror is None else self.rate(point)
+        rate_at_point = self.rate(point)
+        g0 = None
+        if residual:
+            rate0 = rate_at_point if mirror is None else self.rate(state)
+            g0 = self.residual_from_rate(state, rate0)
 
         def column(j: int) -> np.ndarray:
             h = FD_STEP * max(1.0, abs(point[j]))
